@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.25)
+project(wrinkle VERSION 0.1.0 LANGUAGES CXX)
+
+# wrinkle: the normal-mapping lecture made executable (see README.md and ../shared/DESIGN.md).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(WRINKLE_WERROR "Treat warnings as errors (the CI configuration)" OFF)
+option(WRINKLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WRINKLE_BUILD_TESTS "Build the test suite" ON)
+option(WRINKLE_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+
+include(GNUInstallDirs)
+
+# ---- dependencies: Debian packages only ---------------------------------------------------------
+find_package(Vulkan REQUIRED)
+find_package(glslang CONFIG REQUIRED)
+find_package(glfw3 CONFIG REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+# OIIO's own CMake config on Debian 12 points at a missing /usr/include/opencv4: use pkg-config.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+
+# ---- warnings and sanitizers ------------------------------------------------------------------------
+add_library(wrinkle_options INTERFACE)
+target_compile_options(wrinkle_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                 -Wno-sign-conversion -Wnon-virtual-dtor)
+if(WRINKLE_WERROR)
+  target_compile_options(wrinkle_options INTERFACE -Werror)
+endif()
+if(WRINKLE_SANITIZE)
+  target_compile_options(wrinkle_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=undefined)
+  target_link_options(wrinkle_options INTERFACE -fsanitize=address,undefined)
+endif()
+target_include_directories(wrinkle_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                                     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/lib)
+target_compile_definitions(wrinkle_options INTERFACE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
+                                                     GLM_ENABLE_EXPERIMENTAL)
+
+# ---- one library per layer; arrows point one way: app -> render -> gpu -> core, io -> core, compare -> io
+function(wrinkle_layer name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX ".*/main\\.cpp$")
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_link_libraries(${name} PUBLIC wrinkle_options ${ARGN})
+  else() # a layer not written yet: keeps the tree configurable while it grows
+    add_library(${name} INTERFACE)
+    target_link_libraries(${name} INTERFACE wrinkle_options ${ARGN})
+  endif()
+endfunction()
+
+wrinkle_layer(wrinkle_core core glm::glm Threads::Threads)
+wrinkle_layer(wrinkle_io io wrinkle_core PkgConfig::OIIO)
+target_include_directories(wrinkle_options SYSTEM INTERFACE ${TINYGLTF_INCLUDE_DIR})
+wrinkle_layer(wrinkle_gpu gpu wrinkle_core Vulkan::Vulkan glslang::glslang glslang::SPIRV
+              glslang::glslang-default-resource-limits)
+wrinkle_layer(wrinkle_compare compare wrinkle_io)
+wrinkle_layer(wrinkle_render render wrinkle_gpu)
+wrinkle_layer(wrinkle_app app wrinkle_render wrinkle_io wrinkle_compare glfw)
+
+add_executable(wrinkle src/app/main.cpp)
+target_link_libraries(wrinkle PRIVATE wrinkle_app)
+# The installed binary finds its shaders at <prefix>/share/wrinkle/shaders (see gpu/shader_dir.cpp).
+set_property(SOURCE src/gpu/shader_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  WRINKLE_SOURCE_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders"
+  WRINKLE_INSTALL_SHADER_SUBDIR="${CMAKE_INSTALL_DATADIR}/wrinkle/shaders")
+
+install(TARGETS wrinkle RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/wrinkle/shaders)
+
+# ---- tests and benchmarks ---------------------------------------------------------------------------
+if(WRINKLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,40 @@
+// wrinkle: the normal-mapping lecture, executable. Dispatches to one sub-command per verb.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "app/args.h"
+#include "app/commands.h"
+#include "core/error.h"
+
+namespace {
+constexpr const char* kUsage = R"(usage: wrinkle COMMAND [options]   (wrinkle COMMAND --help for its options)
+
+commands:
+  render         render a scene headless to an image (PNG, EXR, TIFF)
+  height2normal  convert a height map into a normal map
+)";
+} // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        std::fputs(kUsage, args.empty() ? stderr : stdout);
+        return args.empty() ? 2 : 0;
+    }
+    std::string command = args[0];
+    args.erase(args.begin());
+    try {
+        if (command == "render") return wrinkle::app::runRender(args);
+        if (command == "height2normal") return wrinkle::app::runHeight2Normal(args);
+        std::fprintf(stderr, "wrinkle: unknown command '%s'\n%s", command.c_str(), kUsage);
+        return 2;
+    } catch (const wrinkle::app::UsageError& e) {
+        std::fprintf(stderr, "wrinkle %s: %s\n", command.c_str(), e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "wrinkle %s: %s\n", command.c_str(), e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,40 @@
+# Test suites: one GoogleTest binary per layer, discovered into ctest; CPU benchmarks in bench/.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Third-party data lives beside the checkout (../shared/assets), never in the repo.
+get_filename_component(WRINKLE_SHARED_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets" ABSOLUTE)
+set(WRINKLE_TEST_ENV
+    "WRINKLE_VALIDATION=1"
+    "WRINKLE_SHARED_ASSETS=${WRINKLE_SHARED_ASSETS}"
+    "WRINKLE_SHADER_DIR=${CMAKE_SOURCE_DIR}/shaders"
+    "WRINKLE_BINARY=$<TARGET_FILE:wrinkle>"
+    "WRINKLE_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    "WRINKLE_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output")
+
+function(wrinkle_test_suite name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_env.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${WRINKLE_TEST_ENV}"
+                       LABELS ${dir})
+endfunction()
+
+wrinkle_test_suite(wrinkle_core_tests core wrinkle_core)
+wrinkle_test_suite(wrinkle_io_tests io wrinkle_io)
+wrinkle_test_suite(wrinkle_gpu_tests gpu wrinkle_render wrinkle_io wrinkle_compare)
+wrinkle_test_suite(wrinkle_app_tests app wrinkle_app)
+
+if(WRINKLE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  foreach(src ${bench_sources})
+    get_filename_component(stem ${src} NAME_WE)
+    add_executable(${stem} ${src})
+    target_link_libraries(${stem} PRIVATE wrinkle_io wrinkle_core benchmark::benchmark benchmark::benchmark_main)
+  endforeach()
+endif()

@@ -1,0 +1,54 @@
+#include "support/test_env.h"
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <sys/wait.h>
+
+namespace wrinkle::test {
+namespace {
+std::filesystem::path requiredEnv(const char* name) {
+    const char* value = std::getenv(name);
+    if (value == nullptr || *value == '\0')
+        throw std::runtime_error(std::string("environment variable ") + name +
+                                 " is not set: run the tests through ctest");
+    return value;
+}
+} // namespace
+
+std::filesystem::path sharedAssets() {
+    auto dir = requiredEnv("WRINKLE_SHARED_ASSETS");
+    if (!std::filesystem::is_directory(dir))
+        throw std::runtime_error("shared assets missing: " + dir.string());
+    return dir;
+}
+
+std::filesystem::path sharedAsset(const std::string& relative) {
+    auto path = sharedAssets() / relative;
+    if (!std::filesystem::exists(path)) throw std::runtime_error("shared asset missing: " + path.string());
+    return path;
+}
+
+std::filesystem::path sourceDir() { return requiredEnv("WRINKLE_SOURCE_DIR"); }
+std::filesystem::path wrinkleBinary() { return requiredEnv("WRINKLE_BINARY"); }
+
+std::filesystem::path outputDir(const std::string& testName) {
+    auto dir = requiredEnv("WRINKLE_TEST_OUTPUT") / testName;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+int runCommand(const std::string& command, std::string* output) {
+    std::FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+    if (pipe == nullptr) throw std::runtime_error("popen failed: " + command);
+    std::array<char, 4096> buffer{};
+    std::string text;
+    while (std::fgets(buffer.data(), int(buffer.size()), pipe) != nullptr) text += buffer.data();
+    int status = pclose(pipe);
+    if (output != nullptr) *output = text;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+} // namespace wrinkle::test

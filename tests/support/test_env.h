@@ -1,0 +1,21 @@
+// What every test binary needs from its environment: paths to the shared assets, the wrinkle binary,
+// and a scratch folder. Each getter fails the test with a message naming the variable when it is unset.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace wrinkle::test {
+
+// ../shared/assets beside the checkout; a test that needs it and finds it missing fails, naming the path.
+std::filesystem::path sharedAssets();
+std::filesystem::path sharedAsset(const std::string& relative);
+std::filesystem::path sourceDir();
+std::filesystem::path wrinkleBinary();
+// A fresh folder under the build tree for this test's outputs (kept after the run for inspection).
+std::filesystem::path outputDir(const std::string& testName);
+
+// Runs a shell command, returns its exit code; stdout+stderr captured into `output` when given.
+int runCommand(const std::string& command, std::string* output = nullptr);
+
+} // namespace wrinkle::test
