@@ -29,7 +29,9 @@ find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 # ---- warnings and sanitizers ------------------------------------------------------------------------
 add_library(wrinkle_options INTERFACE)
 target_compile_options(wrinkle_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                                                 -Wno-sign-conversion -Wnon-virtual-dtor)
+                                                 -Wno-sign-conversion -Wnon-virtual-dtor
+                                                 # `VkFooInfo info{VK_STRUCTURE_TYPE_FOO}` zero-fills the rest on purpose
+                                                 -Wno-missing-field-initializers)
 if(WRINKLE_WERROR)
   target_compile_options(wrinkle_options INTERFACE -Werror)
 endif()

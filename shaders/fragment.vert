@@ -1,0 +1,21 @@
+// Slide "Simple model — per-fragment (per-pixel) lighting": per-vertex vectors in model space — the normal
+// (normalised), L = light - vertex and V = eye - vertex (do NOT normalise!) — interpolated across the primitive.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "lib/vertex_input.glsl"
+#include "lib/uniforms.h"
+
+layout(location = 0) out vec3 outNormal;
+layout(location = 1) out vec3 outToLight;
+layout(location = 2) out vec3 outToEye;
+
+void main() {
+    outNormal = normalize(inNormal);
+    outToLight = object.lightPosition.xyz - inPosition;
+    outToEye = object.eyePosition.xyz - inPosition;
+#ifdef VARIANT_NORMALIZE_PER_VERTEX // the wrong way the slide warns about, kept to measure its error
+    outToLight = normalize(outToLight);
+    outToEye = normalize(outToEye);
+#endif
+    gl_Position = object.modelViewProjection * vec4(inPosition, 1.0);
+}

@@ -1,0 +1,34 @@
+// The uniform blocks, declared once for GLSL (#include "uniforms.h") and C++ (src/render/uniforms.h).
+// Every member is a vec4 or mat4 so std140 (GLSL) and the C++ struct agree byte for byte; the C++ side
+// static_asserts the offsets.
+#ifndef WRINKLE_UNIFORMS_H
+#define WRINKLE_UNIFORMS_H
+
+#ifdef __cplusplus
+#define WRINKLE_BLOCK(Type, setIndex, bindingIndex) struct Type
+#define WRINKLE_BLOCK_END(instance) ;
+#else
+#define WRINKLE_BLOCK(Type, setIndex, bindingIndex) layout(std140, set = setIndex, binding = bindingIndex) uniform Type
+#define WRINKLE_BLOCK_END(instance) instance;
+#endif
+
+// Per draw (one object): bound with a dynamic offset at set 0, binding 0.
+WRINKLE_BLOCK(ObjectUniforms, 0, 0) {
+    mat4 modelViewProjection; // model -> Vulkan clip
+    vec4 lightPosition;       // xyz: the light, moved world -> model space on the CPU (slide "Simple model")
+    vec4 eyePosition;         // xyz: the eye, moved world -> model space on the CPU
+    vec4 lightRadiance;       // rgb: light colour x intensity (linear)
+    vec4 ambient;             // rgb: ambient radiance (linear)
+    vec4 baseColor;           // rgb: linear albedo factor; a: alpha factor
+    vec4 surface;             // x: metallic, y: roughness, z: Blinn-Phong specular, w: Blinn-Phong shininess
+    vec4 maps;                // x: normal scale (glTF), y: height strength, z: alpha cutoff, w: flags
+    vec4 flatColor;           // rgb: the `flat` mode's constant colour (linear)
+}
+WRINKLE_BLOCK_END(object)
+
+// Bits of maps.w.
+#define WRINKLE_FLAG_DOUBLE_SIDED 1
+#define WRINKLE_FLAG_ALPHA_MASK 2
+#define WRINKLE_FLAG_HAS_BASE_TEXTURE 4
+
+#endif

@@ -1,0 +1,36 @@
+// Graphics pipelines for dynamic rendering (Vulkan 1.3): no render passes, viewport/scissor dynamic.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "gpu/context.h"
+#include "gpu/handle.h"
+
+namespace wrinkle::gpu {
+
+struct VertexLayout {
+    uint32_t stride = 0;
+    std::vector<VkVertexInputAttributeDescription> attributes;
+};
+
+struct PipelineDesc {
+    const std::vector<uint32_t>* vertexSpirv = nullptr;
+    const std::vector<uint32_t>* fragmentSpirv = nullptr;
+    VertexLayout vertexLayout;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkFormat colorFormat = VK_FORMAT_R8G8B8A8_SRGB;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;
+};
+
+Handle<VkPipeline> createGraphicsPipeline(const Context& context, const PipelineDesc& desc);
+Handle<VkShaderModule> createShaderModule(const Context& context, const std::vector<uint32_t>& spirv);
+Handle<VkDescriptorSetLayout> createDescriptorSetLayout(const Context& context,
+                                                        const std::vector<VkDescriptorSetLayoutBinding>& bindings);
+Handle<VkPipelineLayout> createPipelineLayout(const Context& context, const std::vector<VkDescriptorSetLayout>& sets);
+
+} // namespace wrinkle::gpu

@@ -1,0 +1,112 @@
+#include "gpu/resources.h"
+
+#include <cstring>
+
+#include "gpu/check.h"
+
+namespace wrinkle::gpu {
+
+namespace {
+Handle<VkDeviceMemory> allocate(const Context& context, const VkMemoryRequirements& requirements,
+                                VkMemoryPropertyFlags properties) {
+    VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    info.allocationSize = requirements.size;
+    info.memoryTypeIndex = context.memoryType(requirements.memoryTypeBits, properties);
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    WRINKLE_VK(vkAllocateMemory(context.device(), &info, nullptr, &memory));
+    VkDevice device = context.device();
+    return {memory, [device](VkDeviceMemory m) { vkFreeMemory(device, m, nullptr); }};
+}
+} // namespace
+
+Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags memory)
+    : device_(context.device()), size_(size) {
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = size;
+    info.usage = usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    VkBuffer buffer = VK_NULL_HANDLE;
+    WRINKLE_VK(vkCreateBuffer(device_, &info, nullptr, &buffer));
+    VkDevice device = device_;
+    buffer_ = Handle<VkBuffer>(buffer, [device](VkBuffer b) { vkDestroyBuffer(device, b, nullptr); });
+
+    VkMemoryRequirements requirements{};
+    vkGetBufferMemoryRequirements(device_, buffer, &requirements);
+    memory_ = allocate(context, requirements, memory);
+    WRINKLE_VK(vkBindBufferMemory(device_, buffer, memory_, 0));
+    if (memory & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
+        coherent_ = (memory & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
+        WRINKLE_VK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
+    }
+}
+
+void Buffer::flush() const {
+    if (coherent_ || mapped_ == nullptr) return;
+    VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE, nullptr, memory_, 0, VK_WHOLE_SIZE};
+    WRINKLE_VK(vkFlushMappedMemoryRanges(device_, 1, &range));
+}
+
+void Buffer::invalidate() const {
+    if (coherent_ || mapped_ == nullptr) return;
+    VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE, nullptr, memory_, 0, VK_WHOLE_SIZE};
+    WRINKLE_VK(vkInvalidateMappedMemoryRanges(device_, 1, &range));
+}
+
+Buffer makeHostBuffer(const Context& context, const void* bytes, std::size_t size, VkBufferUsageFlags usage) {
+    Buffer buffer(context, VkDeviceSize(size == 0 ? 4 : size), usage,
+                  VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (size != 0) std::memcpy(buffer.map(), bytes, size);
+    return buffer;
+}
+
+Image::Image(const Context& context, const ImageDesc& desc) : desc_(desc) {
+    VkDevice device = context.device();
+    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    info.imageType = VK_IMAGE_TYPE_2D;
+    info.format = desc.format;
+    info.extent = {desc.width, desc.height, 1};
+    info.mipLevels = desc.mipLevels;
+    info.arrayLayers = 1;
+    info.samples = desc.samples;
+    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.usage = desc.usage;
+    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImage image = VK_NULL_HANDLE;
+    WRINKLE_VK(vkCreateImage(device, &info, nullptr, &image));
+    image_ = Handle<VkImage>(image, [device](VkImage i) { vkDestroyImage(device, i, nullptr); });
+
+    VkMemoryRequirements requirements{};
+    vkGetImageMemoryRequirements(device, image, &requirements);
+    memory_ = allocate(context, requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    WRINKLE_VK(vkBindImageMemory(device, image, memory_, 0));
+
+    VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    viewInfo.image = image;
+    viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    viewInfo.format = desc.format;
+    viewInfo.subresourceRange = {desc.aspect, 0, desc.mipLevels, 0, 1};
+    VkImageView view = VK_NULL_HANDLE;
+    WRINKLE_VK(vkCreateImageView(device, &viewInfo, nullptr, &view));
+    view_ = Handle<VkImageView>(view, [device](VkImageView v) { vkDestroyImageView(device, v, nullptr); });
+}
+
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const Transition& t,
+                  uint32_t baseMip, uint32_t mipCount) {
+    VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = t.srcStage;
+    barrier.srcAccessMask = t.srcAccess;
+    barrier.dstStageMask = t.dstStage;
+    barrier.dstAccessMask = t.dstAccess;
+    barrier.oldLayout = t.oldLayout;
+    barrier.newLayout = t.newLayout;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.image = image;
+    barrier.subresourceRange = {aspect, baseMip, mipCount, 0, VK_REMAINING_ARRAY_LAYERS};
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.imageMemoryBarrierCount = 1;
+    dependency.pImageMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dependency);
+}
+
+} // namespace wrinkle::gpu

@@ -1,0 +1,38 @@
+// GLSL -> SPIR-V at run time with the glslang library: #include, per-variant defines, messages with
+// file:line, and a per-process cache (what lets the viewer hot-reload shaders).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace wrinkle::gpu {
+
+// Where the shaders are: `explicitDir` (--shader-dir), $WRINKLE_SHADER_DIR, next to the executable
+// (build tree), <prefix>/share/wrinkle/shaders (installed), then the source tree. Throws an Error listing
+// every place it looked.
+std::filesystem::path findShaderDir(const std::optional<std::filesystem::path>& explicitDir);
+
+class ShaderCompiler {
+  public:
+    explicit ShaderCompiler(std::filesystem::path shaderDir);
+
+    // `file` is relative to the shader folder; `defines` are "NAME" or "NAME=VALUE".
+    // Throws wrinkle::Error with glslang's messages (file:line) on failure.
+    const std::vector<uint32_t>& compile(const std::string& file, VkShaderStageFlagBits stage,
+                                         const std::vector<std::string>& defines);
+    void clearCache() { cache_.clear(); }
+    const std::filesystem::path& shaderDir() const { return shaderDir_; }
+    std::size_t cacheSize() const { return cache_.size(); }
+
+  private:
+    std::filesystem::path shaderDir_;
+    std::map<std::string, std::vector<uint32_t>> cache_;
+};
+
+} // namespace wrinkle::gpu

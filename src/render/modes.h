@@ -1,0 +1,43 @@
+// The mode table: every lighting mode of the lecture, its shader pair, the slide it implements, and the
+// wrong-way variants that exist to measure what breaking the slide's rule costs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/brdf.h"
+
+namespace wrinkle::render {
+
+struct ModeInfo {
+    std::string name;           // command-line name, e.g. "fragment"
+    std::string shaderStem;     // shaders/<stem>.vert and shaders/<stem>.frag
+    std::string slide;          // the lecture slide it implements
+    std::vector<std::string> defines;
+    bool lit = true;            // false: the BRDF choice does not matter (flat, debug views)
+};
+
+struct VariantInfo {
+    std::string name;                 // command-line name, e.g. "normalize-per-vertex"
+    std::string define;               // e.g. VARIANT_NORMALIZE_PER_VERTEX
+    std::vector<std::string> modes;   // the modes it applies to
+    std::string rule;                 // the slide's rule it breaks
+};
+
+const std::vector<ModeInfo>& modes();
+const std::vector<VariantInfo>& variants();
+std::vector<std::string> modeNames();
+std::vector<std::string> variantNames();
+
+// Throw wrinkle::Error listing the valid names when `name` is unknown (or the variant does not apply).
+const ModeInfo& findMode(const std::string& name);
+const VariantInfo* findVariant(const std::string& name, const std::string& mode); // "" or "none" -> nullptr
+
+std::string brdfName(Brdf brdf);
+Brdf parseBrdf(const std::string& name);
+std::vector<std::string> brdfNames();
+
+// The pipeline's defines for one (mode, BRDF, variant).
+std::vector<std::string> shaderDefines(const ModeInfo& mode, Brdf brdf, const VariantInfo* variant);
+
+} // namespace wrinkle::render

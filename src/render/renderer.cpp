@@ -1,0 +1,187 @@
+#include "render/renderer.h"
+
+#include <cstring>
+
+#include "core/error.h"
+#include "core/spaces.h"
+#include "gpu/check.h"
+#include "render/uniform_abi.h"
+#include "shading_constants.h"
+
+namespace wrinkle::render {
+
+namespace {
+gpu::VertexLayout meshVertexLayout() {
+    return {uint32_t(sizeof(Vertex)),
+            {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
+             {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
+             {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv))},
+             {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(Vertex, tangent))}}};
+}
+
+constexpr uint32_t kMaxUniformSets = 64;
+} // namespace
+
+ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, float aspect) {
+    ObjectUniforms u{};
+    u.modelViewProjection = scene.camera.viewProjection(aspect) * object.model;
+    u.lightPosition = glm::vec4(worldToModelPoint(object.model, scene.light.position), 1.0f);
+    u.eyePosition = glm::vec4(worldToModelPoint(object.model, scene.camera.eye), 1.0f);
+    u.lightRadiance = glm::vec4(scene.light.color * scene.light.intensity, 0.0f);
+    u.ambient = glm::vec4(scene.ambient, 0.0f);
+    const Material& m = object.material;
+    u.baseColor = glm::vec4(m.baseColor, 1.0f);
+    u.surface = glm::vec4(m.metallic, m.roughness, m.specular, m.shininess);
+    u.maps = glm::vec4(1.0f, 1.0f, 0.5f, 0.0f);
+    u.flatColor = glm::vec4(scene.flatColor, 1.0f);
+    return u;
+}
+
+Renderer::Renderer(const gpu::Context& context, gpu::ShaderCompiler& compiler)
+    : context_(context), compiler_(compiler) {
+    VkDescriptorSetLayoutBinding objectBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1,
+                                               VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    setLayout_ = gpu::createDescriptorSetLayout(context, {objectBinding});
+    pipelineLayout_ = gpu::createPipelineLayout(context, {setLayout_.get()});
+
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kMaxUniformSets};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+    poolInfo.maxSets = kMaxUniformSets;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &size;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    WRINKLE_VK(vkCreateDescriptorPool(context.device(), &poolInfo, nullptr, &pool));
+    VkDevice device = context.device();
+    descriptorPool_ = gpu::Handle<VkDescriptorPool>(pool, [device](VkDescriptorPool p) {
+        vkDestroyDescriptorPool(device, p, nullptr);
+    });
+
+    VkDeviceSize alignment = context.properties().limits.minUniformBufferOffsetAlignment;
+    uniformStride_ = (sizeof(ObjectUniforms) + alignment - 1) / alignment * alignment;
+}
+
+Renderer::~Renderer() { vkDeviceWaitIdle(context_.device()); }
+
+void Renderer::reloadShaders() {
+    vkDeviceWaitIdle(context_.device());
+    compiler_.clearCache();
+    pipelines_.clear();
+}
+
+VkPipeline Renderer::pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples) {
+    PipelineKey key{settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples)};
+    if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
+
+    const ModeInfo& mode = findMode(settings.mode);
+    const VariantInfo* variant = findVariant(settings.variant, settings.mode);
+    auto defines = shaderDefines(mode, settings.brdf, variant);
+    const auto& vertex = compiler_.compile(mode.shaderStem + ".vert", VK_SHADER_STAGE_VERTEX_BIT, defines);
+    const auto& fragment = compiler_.compile(mode.shaderStem + ".frag", VK_SHADER_STAGE_FRAGMENT_BIT, defines);
+
+    gpu::PipelineDesc desc;
+    desc.vertexSpirv = &vertex;
+    desc.fragmentSpirv = &fragment;
+    desc.vertexLayout = meshVertexLayout();
+    desc.layout = pipelineLayout_.get();
+    desc.colorFormat = colorFormat;
+    desc.depthFormat = gpu::kDepthFormat;
+    desc.samples = samples;
+    return pipelines_.emplace(key, gpu::createGraphicsPipeline(context_, desc)).first->second.get();
+}
+
+void Renderer::preparePipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples) {
+    pipeline(settings, colorFormat, samples);
+}
+
+const GpuMesh& Renderer::gpuMesh(const std::shared_ptr<const Mesh>& mesh) {
+    auto it = meshes_.find(mesh.get());
+    if (it != meshes_.end() && !it->second.first.expired()) return it->second.second;
+    if (mesh->indices.empty() || mesh->vertices.empty()) throw Error("cannot draw an empty mesh");
+    GpuMesh gpuMesh;
+    gpuMesh.vertices = gpu::makeHostBuffer(context_, mesh->vertices.data(), mesh->vertices.size() * sizeof(Vertex),
+                                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    gpuMesh.indices = gpu::makeHostBuffer(context_, mesh->indices.data(),
+                                          mesh->indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    gpuMesh.indexCount = uint32_t(mesh->indices.size());
+    auto& slot = meshes_[mesh.get()];
+    slot = {mesh, std::move(gpuMesh)};
+    return slot.second;
+}
+
+Renderer::UniformSlot& Renderer::uniformSlot(uint32_t frameSlot, std::size_t objectCount) {
+    UniformSlot& slot = slots_[frameSlot];
+    if (slot.capacity >= objectCount) return slot;
+    if (slot.set != VK_NULL_HANDLE) {
+        vkDeviceWaitIdle(context_.device());
+        vkFreeDescriptorSets(context_.device(), descriptorPool_, 1, &slot.set);
+    }
+    std::size_t capacity = std::max<std::size_t>(objectCount, 16);
+    slot.buffer = gpu::Buffer(context_, uniformStride_ * capacity, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                              VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    VkDescriptorSetLayout layout = setLayout_.get();
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = descriptorPool_;
+    alloc.descriptorSetCount = 1;
+    alloc.pSetLayouts = &layout;
+    WRINKLE_VK(vkAllocateDescriptorSets(context_.device(), &alloc, &slot.set));
+    VkDescriptorBufferInfo bufferInfo{slot.buffer.get(), 0, sizeof(ObjectUniforms)};
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = slot.set;
+    write.dstBinding = 0;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+    write.pBufferInfo = &bufferInfo;
+    vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+    slot.capacity = capacity;
+    return slot;
+}
+
+void Renderer::recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCountFlagBits samples, float aspect,
+                           const Scene& scene, const DrawSettings& settings, uint32_t frameSlot) {
+    VkPipeline pipe = pipeline(settings, colorFormat, samples);
+    UniformSlot& slot = uniformSlot(frameSlot, scene.objects.size());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe);
+    auto* bytes = static_cast<std::byte*>(slot.buffer.map());
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const SceneObject& object = scene.objects[i];
+        ObjectUniforms u = objectUniforms(scene, object, aspect);
+        std::memcpy(bytes + i * uniformStride_, &u, sizeof u);
+        const GpuMesh& mesh = gpuMesh(object.mesh);
+        uint32_t offset = uint32_t(i * uniformStride_);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &slot.set, 1, &offset);
+        VkBuffer vertexBuffer = mesh.vertices.get();
+        VkDeviceSize zero = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &zero);
+        vkCmdBindIndexBuffer(cmd, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
+    }
+    slot.buffer.flush();
+}
+
+void Renderer::recordFrame(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings) {
+    const auto& desc = target.desc();
+    VkFormat format = target.format();
+    pipeline(settings, format, desc.samples); // compile before recording: errors never leave a half-open cmd
+    float aspect = float(desc.width) / float(desc.height);
+    const float clear[4] = {float(WRINKLE_BACKGROUND_R), float(WRINKLE_BACKGROUND_G), float(WRINKLE_BACKGROUND_B),
+                            1.0f};
+    context_.submitAndWait([&](VkCommandBuffer cmd) {
+        target.beginRendering(cmd, clear);
+        recordDraws(cmd, format, desc.samples, aspect, scene, settings, 0);
+        target.endRendering(cmd);
+        target.recordReadback(cmd);
+    });
+}
+
+Image8 Renderer::render(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings) {
+    recordFrame(target, scene, settings);
+    return target.readback8();
+}
+
+ImageF Renderer::renderLinear(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings) {
+    recordFrame(target, scene, settings);
+    return target.readbackFloat();
+}
+
+} // namespace wrinkle::render

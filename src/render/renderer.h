@@ -1,0 +1,84 @@
+// Draws a Scene into a render target, offscreen or swapchain: one draw path for every front end.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+
+#include "core/image.h"
+#include "gpu/context.h"
+#include "gpu/pipeline.h"
+#include "gpu/render_target.h"
+#include "gpu/resources.h"
+#include "gpu/shader_compiler.h"
+#include "render/modes.h"
+#include "render/scene.h"
+#include "render/uniform_abi.h"
+
+namespace wrinkle::render {
+
+struct DrawSettings {
+    std::string mode = "fragment";
+    Brdf brdf = Brdf::BlinnPhong;
+    std::string variant = "none";
+};
+
+// The GPU copy of one Mesh: vertex and index buffers.
+struct GpuMesh {
+    gpu::Buffer vertices;
+    gpu::Buffer indices;
+    uint32_t indexCount = 0;
+};
+
+// Per-object uniforms for one draw: the light and the eye moved world -> model space with M^-1 on the CPU
+// (slide "Simple model — Per-object: Transform from WS to MS").
+ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, float aspect);
+
+class Renderer {
+  public:
+    Renderer(const gpu::Context& context, gpu::ShaderCompiler& compiler);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Records the draws of `scene` between target.beginRendering and endRendering (the caller owns those),
+    // using the uniform slot `frameSlot` (one per frame in flight).
+    void recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCountFlagBits samples, float aspect,
+                     const Scene& scene, const DrawSettings& settings, uint32_t frameSlot = 0);
+
+    // Headless: clear, draw, read back, wait. Returns the sRGB-encoded RGBA8 image.
+    Image8 render(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings);
+    ImageF renderLinear(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings);
+
+    // Builds (and caches) the pipeline now; compile errors surface here with glslang's messages.
+    void preparePipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples);
+    // Forgets compiled shaders and pipelines: the next draw recompiles (hot reload).
+    void reloadShaders();
+    std::size_t pipelineCount() const { return pipelines_.size(); }
+
+  private:
+    struct UniformSlot {
+        gpu::Buffer buffer;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+        std::size_t capacity = 0; // objects
+    };
+    using PipelineKey = std::tuple<std::string, int, std::string, int, int>;
+
+    VkPipeline pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples);
+    const GpuMesh& gpuMesh(const std::shared_ptr<const Mesh>& mesh);
+    UniformSlot& uniformSlot(uint32_t frameSlot, std::size_t objectCount);
+    void recordFrame(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings);
+
+    const gpu::Context& context_;
+    gpu::ShaderCompiler& compiler_;
+    gpu::Handle<VkDescriptorSetLayout> setLayout_;
+    gpu::Handle<VkPipelineLayout> pipelineLayout_;
+    gpu::Handle<VkDescriptorPool> descriptorPool_;
+    std::map<PipelineKey, gpu::Handle<VkPipeline>> pipelines_;
+    std::map<const Mesh*, std::pair<std::weak_ptr<const Mesh>, GpuMesh>> meshes_;
+    std::map<uint32_t, UniformSlot> slots_;
+    VkDeviceSize uniformStride_ = 0;
+};
+
+} // namespace wrinkle::render

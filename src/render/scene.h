@@ -1,0 +1,38 @@
+// What the renderer draws: objects (mesh + model matrix + material) lit by one point light, seen by a camera.
+// Slide "Space Transforms": lights and camera in world space, vertices and normals in model space.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/brdf.h"
+#include "core/camera.h"
+#include "core/mesh.h"
+
+namespace wrinkle::render {
+
+struct PointLight {
+    glm::vec3 position{3.0f, 4.0f, 5.0f}; // world space
+    glm::vec3 color{1.0f};                // linear
+    // No distance fall-off: the light's radiance at the surface is color * intensity. That keeps lighting in
+    // model space exact under uniform scale (only directions matter).
+    float intensity = 3.0f;
+};
+
+struct SceneObject {
+    std::shared_ptr<const Mesh> mesh;
+    glm::mat4 model{1.0f}; // model -> world (the lecture's per-model matrix)
+    Material material;
+};
+
+struct Scene {
+    Camera camera;
+    PointLight light;
+    glm::vec3 ambient{0.03f}; // linear ambient radiance
+    glm::vec3 flatColor{0.8f, 0.8f, 0.8f};
+    std::vector<SceneObject> objects;
+};
+
+} // namespace wrinkle::render

@@ -1,0 +1,41 @@
+// One lavapipe context per test binary, validation always on: every GPU test ends by checking that the
+// validation layer said nothing.
+#pragma once
+
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "gpu/context.h"
+#include "gpu/render_target.h"
+#include "gpu/shader_compiler.h"
+#include "render/renderer.h"
+
+namespace wrinkle::test {
+
+struct GpuWorld {
+    std::unique_ptr<gpu::Context> context;
+    std::unique_ptr<gpu::ShaderCompiler> compiler;
+    std::unique_ptr<render::Renderer> renderer;
+};
+
+GpuWorld& gpuWorld();
+
+class GpuTest : public ::testing::Test {
+  protected:
+    void SetUp() override;
+    void TearDown() override;
+
+    gpu::Context& context() { return *gpuWorld().context; }
+    render::Renderer& renderer() { return *gpuWorld().renderer; }
+    gpu::ShaderCompiler& compiler() { return *gpuWorld().compiler; }
+
+    Image8 render(const render::Scene& scene, const render::DrawSettings& settings, int width, int height,
+                  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+    ImageF renderLinear(const render::Scene& scene, const render::DrawSettings& settings, int width, int height);
+
+  private:
+    int messagesAtStart_ = 0;
+};
+
+} // namespace wrinkle::test

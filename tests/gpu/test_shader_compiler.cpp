@@ -1,0 +1,68 @@
+// Every shader x BRDF x variant compiles with glslang; compile errors name file and line.
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "gpu/gpu_fixture.h"
+#include "render/modes.h"
+#include "support/test_env.h"
+
+namespace wrinkle::test {
+
+TEST_F(GpuTest, EveryModeBrdfAndVariantCompilesAndBuildsAPipeline) {
+    int built = 0;
+    for (const auto& mode : render::modes()) {
+        for (Brdf brdf : {Brdf::BlinnPhong, Brdf::CookTorrance}) {
+            std::vector<std::string> variants{"none"};
+            for (const auto& v : render::variants())
+                if (std::find(v.modes.begin(), v.modes.end(), mode.name) != v.modes.end()) variants.push_back(v.name);
+            for (const auto& variant : variants) {
+                EXPECT_NO_THROW(renderer().preparePipeline({mode.name, brdf, variant}, VK_FORMAT_R8G8B8A8_SRGB,
+                                                           VK_SAMPLE_COUNT_1_BIT))
+                    << mode.name << " " << render::brdfName(brdf) << " " << variant;
+                ++built;
+            }
+        }
+    }
+    EXPECT_GE(built, int(render::modes().size()) * 2);
+}
+
+TEST(ShaderCompiler, ErrorsNameTheFileAndLine) {
+    auto dir = outputDir("ShaderCompilerErrors");
+    std::filesystem::create_directories(dir / "lib");
+    std::ofstream(dir / "lib" / "uniforms.h") << "// marker\n";
+    std::ofstream(dir / "lib" / "broken.glsl") << "float f() {\n  return 1.0\n}\n";
+    std::ofstream(dir / "bad.frag") << "#version 460\n#extension GL_GOOGLE_include_directive : require\n"
+                                       "#include \"lib/broken.glsl\"\nvoid main() {}\n";
+    gpu::ShaderCompiler compiler(dir);
+    try {
+        compiler.compile("bad.frag", VK_SHADER_STAGE_FRAGMENT_BIT, {});
+        FAIL() << "a broken shader compiled";
+    } catch (const Error& e) {
+        std::string message = e.what();
+        EXPECT_NE(message.find("bad.frag"), std::string::npos) << message;
+        EXPECT_NE(message.find("broken.glsl:3"), std::string::npos) << message;
+    }
+}
+
+TEST(ShaderCompiler, MissingShaderFolderNamesWhereItLooked) {
+    try {
+        gpu::findShaderDir(std::filesystem::path("/nonexistent/shaders"));
+        FAIL() << "found shaders in a folder that does not exist";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/shaders"), std::string::npos) << e.what();
+    }
+}
+
+TEST(ShaderCompiler, CachesCompiledModulesPerDefineSet) {
+    gpu::ShaderCompiler compiler(gpu::findShaderDir(std::nullopt));
+    const auto& a = compiler.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, {});
+    const auto& b = compiler.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, {});
+    EXPECT_EQ(&a, &b);
+    compiler.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, {"BRDF_COOK_TORRANCE"});
+    EXPECT_EQ(compiler.cacheSize(), 2u);
+    EXPECT_GT(a.size(), 100u);
+}
+
+} // namespace wrinkle::test
