@@ -3,21 +3,22 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "lib/object.glsl"
+#include "lib/frame.glsl"
+#include "lib/material.glsl"
 
 layout(location = 0) in vec3 inNormal;
 layout(location = 1) in vec3 inToLight;
 layout(location = 2) in vec3 inToEye;
+layout(location = 3) in vec2 inUv;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-#ifdef VARIANT_NO_FRAGMENT_NORMALIZE // the wrong way: interpolated vectors used as they come
-    vec3 N = inNormal;
-    vec3 L = inToLight;
-    vec3 V = inToEye;
-#else
-    vec3 N = normalize(inNormal);
-    vec3 L = normalize(inToLight);
-    vec3 V = normalize(inToEye);
-#endif
-    outColor = vec4(shadeObject(N, L, V), 1.0);
+    vec4 base = materialBaseColor(inUv);
+    applyAlphaMask(base.a);
+    vec3 N = faceForward(perFragmentNormalize(inNormal));
+    vec3 L = perFragmentNormalize(inToLight);
+    vec3 V = perFragmentNormalize(inToEye);
+    SurfaceParams s = objectSurface();
+    s.baseColor = base.rgb;
+    outColor = vec4(shade(N, L, V, s, object.lightRadiance.rgb, object.ambient.rgb), 1.0);
 }

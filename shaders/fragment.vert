@@ -4,18 +4,17 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lib/vertex_input.glsl"
 #include "lib/uniforms.h"
+#include "lib/frame.glsl"
 
 layout(location = 0) out vec3 outNormal;
 layout(location = 1) out vec3 outToLight;
 layout(location = 2) out vec3 outToEye;
+layout(location = 3) out vec2 outUv;
 
 void main() {
     outNormal = normalize(inNormal);
-    outToLight = object.lightPosition.xyz - inPosition;
-    outToEye = object.eyePosition.xyz - inPosition;
-#ifdef VARIANT_NORMALIZE_PER_VERTEX // the wrong way the slide warns about, kept to measure its error
-    outToLight = normalize(outToLight);
-    outToEye = normalize(outToEye);
-#endif
+    outToLight = perVertexVector(object.lightPosition.xyz - inPosition);
+    outToEye = perVertexVector(object.eyePosition.xyz - inPosition);
+    outUv = inUv;
     gl_Position = object.modelViewProjection * vec4(inPosition, 1.0);
 }

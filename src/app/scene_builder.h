@@ -16,6 +16,7 @@ const char* sceneOptionsHelp();
 
 std::vector<std::string> proceduralSceneNames();
 
-render::Scene buildScene(const Args& args);
+// `textured`: the mode reads textures, so a scene without any gets the default pattern.
+render::Scene buildScene(const Args& args, bool textured);
 
 } // namespace wrinkle::app

@@ -15,20 +15,41 @@ std::string join(const std::vector<std::string>& names) {
 } // namespace
 
 const std::vector<ModeInfo>& modes() {
-    static const std::vector<ModeInfo> table = {
-        {"flat", "flat", "(the benchmark floor: constant colour)", {}, false},
-        {"vertex", "vertex", "Simple model: per-vertex lighting", {}, true},
-        {"fragment", "fragment", "Simple model: per-fragment (per-pixel) lighting", {}, true},
-    };
+    static const std::vector<ModeInfo> table = [] {
+        std::vector<ModeInfo> t = {
+            {"flat", "flat", "(the benchmark floor: constant colour)", {}, false},
+            {"vertex", "vertex", "Simple model: per-vertex lighting", {}, true},
+            {"fragment", "fragment", "Simple model: per-fragment (per-pixel) lighting", {}, true},
+            {"bump", "bump", "Bump Mapping (Blinn 1978), per pixel in model space", {}, true, true, true},
+            {"normalmap-object", "normalmap_object", "Normal Mapping in object space", {}, true, true, true},
+            {"normalmap-tangent", "normalmap_tangent", "Normal Mapping in tangent space", {}, true, true, true},
+        };
+        const std::pair<const char*, const char*> debugViews[] = {
+            {"debug-normal", "DEBUG_NORMAL"},       {"debug-tangent", "DEBUG_TANGENT"},
+            {"debug-bitangent", "DEBUG_BITANGENT"}, {"debug-handedness", "DEBUG_HANDEDNESS"},
+            {"debug-uv", "DEBUG_UV"},               {"debug-normalmap-texel", "DEBUG_NORMALMAP_TEXEL"},
+            {"debug-height", "DEBUG_HEIGHT"}};
+        for (const auto& [name, define] : debugViews)
+            t.push_back({name, "debug", "(debug view)", {define}, false, true, true, true});
+        return t;
+    }();
     return table;
 }
 
 const std::vector<VariantInfo>& variants() {
+    const std::vector<std::string> perFragment = {"fragment", "bump", "normalmap-object", "normalmap-tangent"};
+    const std::vector<std::string> normalMapped = {"normalmap-object", "normalmap-tangent"};
+    const std::vector<std::string> framed = {"bump", "normalmap-object", "normalmap-tangent"};
     static const std::vector<VariantInfo> table = {
-        {"normalize-per-vertex", "VARIANT_NORMALIZE_PER_VERTEX", {"fragment"},
+        {"normalize-per-vertex", "VARIANT_NORMALIZE_PER_VERTEX", perFragment,
          "Vertex - Light / View Position: do NOT normalize!"},
-        {"no-fragment-normalize", "VARIANT_NO_FRAGMENT_NORMALIZE", {"fragment"},
+        {"no-fragment-normalize", "VARIANT_NO_FRAGMENT_NORMALIZE", perFragment,
          "Per-fragment: Normalize all interpolated vectors!!!"},
+        {"srgb-normalmap", "VARIANT_SRGB_NORMALMAP", normalMapped, "normal maps are data: sample them as UNORM",
+         true},
+        {"flip-green", "VARIANT_FLIP_GREEN", framed, "green = +Y (OpenGL / glTF) — read the map's convention"},
+        {"ignore-handedness", "VARIANT_IGNORE_HANDEDNESS", framed,
+         "bitangent = cross(N, T) * w — mirrored UVs need the handedness"},
     };
     return table;
 }

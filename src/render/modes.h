@@ -15,6 +15,9 @@ struct ModeInfo {
     std::string slide;          // the lecture slide it implements
     std::vector<std::string> defines;
     bool lit = true;            // false: the BRDF choice does not matter (flat, debug views)
+    bool needsUvs = false;      // reads textures through the mesh's uvs
+    bool needsTangents = false; // reads the per-vertex tangent frame
+    bool debugView = false;
 };
 
 struct VariantInfo {
@@ -22,6 +25,7 @@ struct VariantInfo {
     std::string define;               // e.g. VARIANT_NORMALIZE_PER_VERTEX
     std::vector<std::string> modes;   // the modes it applies to
     std::string rule;                 // the slide's rule it breaks
+    bool normalMapAsSrgb = false;     // the renderer binds the normal map through an _SRGB format
 };
 
 const std::vector<ModeInfo>& modes();

@@ -32,17 +32,20 @@ ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, flo
     const Material& m = object.material;
     u.baseColor = glm::vec4(m.baseColor, 1.0f);
     u.surface = glm::vec4(m.metallic, m.roughness, m.specular, m.shininess);
-    u.maps = glm::vec4(1.0f, 1.0f, 0.5f, 0.0f);
+    int flags = (object.doubleSided ? WRINKLE_FLAG_DOUBLE_SIDED : 0) | (object.alphaMask ? WRINKLE_FLAG_ALPHA_MASK : 0) |
+                (object.maps.baseColor ? WRINKLE_FLAG_HAS_BASE_TEXTURE : 0);
+    u.baseColor.a = object.alphaFactor;
+    u.maps = glm::vec4(object.maps.normalScale, object.maps.heightStrength, object.alphaCutoff, float(flags));
     u.flatColor = glm::vec4(scene.flatColor, 1.0f);
     return u;
 }
 
 Renderer::Renderer(const gpu::Context& context, gpu::ShaderCompiler& compiler)
-    : context_(context), compiler_(compiler) {
+    : context_(context), compiler_(compiler), materials_(context) {
     VkDescriptorSetLayoutBinding objectBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1,
                                                VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     setLayout_ = gpu::createDescriptorSetLayout(context, {objectBinding});
-    pipelineLayout_ = gpu::createPipelineLayout(context, {setLayout_.get()});
+    pipelineLayout_ = gpu::createPipelineLayout(context, {setLayout_.get(), materials_.layout()});
 
     VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kMaxUniformSets};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -69,13 +72,17 @@ void Renderer::reloadShaders() {
     pipelines_.clear();
 }
 
-VkPipeline Renderer::pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples) {
-    PipelineKey key{settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples)};
+VkPipeline Renderer::pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
+                              bool doubleSided) {
+    PipelineKey key{settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples), doubleSided};
     if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
 
     const ModeInfo& mode = findMode(settings.mode);
     const VariantInfo* variant = findVariant(settings.variant, settings.mode);
     auto defines = shaderDefines(mode, settings.brdf, variant);
+    // Debug views write exact bytes; on a linear target they must not undo an sRGB encode.
+    if (colorFormat != VK_FORMAT_R8G8B8A8_SRGB && colorFormat != VK_FORMAT_B8G8R8A8_SRGB)
+        defines.emplace_back("LINEAR_TARGET");
     const auto& vertex = compiler_.compile(mode.shaderStem + ".vert", VK_SHADER_STAGE_VERTEX_BIT, defines);
     const auto& fragment = compiler_.compile(mode.shaderStem + ".frag", VK_SHADER_STAGE_FRAGMENT_BIT, defines);
 
@@ -87,11 +94,12 @@ VkPipeline Renderer::pipeline(const DrawSettings& settings, VkFormat colorFormat
     desc.colorFormat = colorFormat;
     desc.depthFormat = gpu::kDepthFormat;
     desc.samples = samples;
+    desc.cullMode = doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
     return pipelines_.emplace(key, gpu::createGraphicsPipeline(context_, desc)).first->second.get();
 }
 
 void Renderer::preparePipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples) {
-    pipeline(settings, colorFormat, samples);
+    pipeline(settings, colorFormat, samples, false);
 }
 
 const GpuMesh& Renderer::gpuMesh(const std::shared_ptr<const Mesh>& mesh) {
@@ -139,12 +147,19 @@ Renderer::UniformSlot& Renderer::uniformSlot(uint32_t frameSlot, std::size_t obj
 
 void Renderer::recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCountFlagBits samples, float aspect,
                            const Scene& scene, const DrawSettings& settings, uint32_t frameSlot) {
-    VkPipeline pipe = pipeline(settings, colorFormat, samples);
+    const ModeInfo& mode = findMode(settings.mode);
+    const VariantInfo* variant = findVariant(settings.variant, settings.mode);
     UniformSlot& slot = uniformSlot(frameSlot, scene.objects.size());
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe);
     auto* bytes = static_cast<std::byte*>(slot.buffer.map());
+    VkPipeline bound = VK_NULL_HANDLE;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];
+        if (mode.needsUvs && !object.mesh->hasUvs)
+            throw Error("mode " + mode.name + " needs texture coordinates, and a mesh of this scene has none");
+        VkPipeline pipe = pipeline(settings, colorFormat, samples, object.doubleSided);
+        if (pipe != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipe);
+        VkDescriptorSet material = materials_.descriptorSet(object.maps, variant && variant->normalMapAsSrgb);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 1, 1, &material, 0, nullptr);
         ObjectUniforms u = objectUniforms(scene, object, aspect);
         std::memcpy(bytes + i * uniformStride_, &u, sizeof u);
         const GpuMesh& mesh = gpuMesh(object.mesh);
@@ -162,7 +177,8 @@ void Renderer::recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCo
 void Renderer::recordFrame(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings) {
     const auto& desc = target.desc();
     VkFormat format = target.format();
-    pipeline(settings, format, desc.samples); // compile before recording: errors never leave a half-open cmd
+    // Compile before recording: errors never leave a half-open command buffer.
+    for (const auto& object : scene.objects) pipeline(settings, format, desc.samples, object.doubleSided);
     float aspect = float(desc.width) / float(desc.height);
     const float clear[4] = {float(WRINKLE_BACKGROUND_R), float(WRINKLE_BACKGROUND_G), float(WRINKLE_BACKGROUND_B),
                             1.0f};

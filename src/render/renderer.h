@@ -12,6 +12,7 @@
 #include "gpu/render_target.h"
 #include "gpu/resources.h"
 #include "gpu/shader_compiler.h"
+#include "render/material_cache.h"
 #include "render/modes.h"
 #include "render/scene.h"
 #include "render/uniform_abi.h"
@@ -63,15 +64,17 @@ class Renderer {
         VkDescriptorSet set = VK_NULL_HANDLE;
         std::size_t capacity = 0; // objects
     };
-    using PipelineKey = std::tuple<std::string, int, std::string, int, int>;
+    using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool>;
 
-    VkPipeline pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples);
+    VkPipeline pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
+                        bool doubleSided);
     const GpuMesh& gpuMesh(const std::shared_ptr<const Mesh>& mesh);
     UniformSlot& uniformSlot(uint32_t frameSlot, std::size_t objectCount);
     void recordFrame(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings);
 
     const gpu::Context& context_;
     gpu::ShaderCompiler& compiler_;
+    MaterialCache materials_;
     gpu::Handle<VkDescriptorSetLayout> setLayout_;
     gpu::Handle<VkPipelineLayout> pipelineLayout_;
     gpu::Handle<VkDescriptorPool> descriptorPool_;

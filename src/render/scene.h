@@ -9,6 +9,7 @@
 
 #include "core/brdf.h"
 #include "core/camera.h"
+#include "core/image.h"
 #include "core/mesh.h"
 
 namespace wrinkle::render {
@@ -21,10 +22,25 @@ struct PointLight {
     float intensity = 3.0f;
 };
 
+// The textures of a material. Any may be absent: a neutral 1x1 texel stands in (white, flat, zero height).
+struct MaterialMaps {
+    std::shared_ptr<const Image8> baseColor; // RGBA8, sRGB-encoded colour
+    std::shared_ptr<const Image8> normal;    // RGBA8 data: n = c * 2 - 1, green = +Y (OpenGL / glTF)
+    std::shared_ptr<const ImageF> height;    // channel 0 in [0, 1], white = high
+    float normalScale = 1.0f;                // glTF: normalize((n * 2 - 1) * vec3(s, s, 1))
+    float heightStrength = 4.0f;             // height of white above black, in texels (height_to_normal.h)
+    bool clampToEdge = false;                // default: textures repeat
+};
+
 struct SceneObject {
     std::shared_ptr<const Mesh> mesh;
     glm::mat4 model{1.0f}; // model -> world (the lecture's per-model matrix)
     Material material;
+    MaterialMaps maps;
+    bool doubleSided = false;
+    bool alphaMask = false; // glTF alphaMode MASK
+    float alphaCutoff = 0.5f;
+    float alphaFactor = 1.0f; // multiplies the base colour texture's alpha (glTF baseColorFactor.a)
 };
 
 struct Scene {

@@ -1,0 +1,38 @@
+// The debug views (one define each): vectors v in [-1,1] shown as v * 0.5 + 0.5, stored as those exact
+// byte values (the sRGB target's encode is undone first), so a PNG pixel reads back as the vector.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "lib/object.glsl"
+#include "lib/frame.glsl"
+#include "lib/material.glsl"
+#include "lib/textured_fragment.glsl"
+
+// Undo the _SRGB target's encoding, so that the stored byte is round(value * 255).
+vec3 asStoredBytes(vec3 value) {
+    vec3 v = clamp(value, 0.0, 1.0);
+    return mix(v / 12.92, pow((v + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), v));
+}
+
+void main() {
+    vec3 value = vec3(0.0);
+#if defined(DEBUG_NORMAL)
+    value = normalize(inNormal) * 0.5 + 0.5;
+#elif defined(DEBUG_TANGENT)
+    value = normalize(inTangent) * 0.5 + 0.5;
+#elif defined(DEBUG_BITANGENT)
+    value = normalize(inBitangent) * 0.5 + 0.5;
+#elif defined(DEBUG_HANDEDNESS)
+    value = inHandedness < 0.0 ? vec3(1.0, 0.15, 0.1) : vec3(0.1, 0.8, 0.2); // red: mirrored (w = -1)
+#elif defined(DEBUG_UV)
+    value = vec3(fract(inUv), 0.0);
+#elif defined(DEBUG_NORMALMAP_TEXEL)
+    value = texture(normalMap, inUv).rgb; // the raw texel, before the TBN
+#elif defined(DEBUG_HEIGHT)
+    value = vec3(texture(heightMap, inUv).r);
+#endif
+#ifdef LINEAR_TARGET
+    outColor = vec4(value, 1.0);
+#else
+    outColor = vec4(asStoredBytes(value), 1.0);
+#endif
+}

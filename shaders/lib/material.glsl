@@ -1,0 +1,54 @@
+// The material's textures (set 1) and how each is read: base colour is sRGB colour; normal and height maps
+// are data sampled from UNORM / float images (DESIGN.md "Normal-map texels" and "Colour").
+#ifndef WRINKLE_MATERIAL_GLSL
+#define WRINKLE_MATERIAL_GLSL
+
+#include "uniforms.h"
+
+layout(set = 1, binding = 0) uniform sampler2D baseColorMap; // _SRGB: sampling returns linear colour
+layout(set = 1, binding = 1) uniform sampler2D normalMap;    // _UNORM: texel c in [0,1], n = c * 2 - 1
+layout(set = 1, binding = 2) uniform sampler2D heightMap;    // float: height in [0,1], white = high
+
+vec4 materialBaseColor(vec2 uv) {
+    vec4 c = object.baseColor;
+    if ((int(object.maps.w) & WRINKLE_FLAG_HAS_BASE_TEXTURE) != 0) c *= texture(baseColorMap, uv);
+    return c;
+}
+
+// Double-sided materials: the final (perturbed) normal faces the viewer on back faces.
+vec3 faceForward(vec3 N) {
+    if ((int(object.maps.w) & WRINKLE_FLAG_DOUBLE_SIDED) != 0 && !gl_FrontFacing) return -N;
+    return N;
+}
+
+// Alpha mode MASK (glTF): fragments below the cutoff are not drawn.
+void applyAlphaMask(float alpha) {
+    if ((int(object.maps.w) & WRINKLE_FLAG_ALPHA_MASK) != 0 && alpha < object.maps.z) discard;
+}
+
+// Slide "Normal Mapping in object/tangent space": sample the compressed normal and uncompress it,
+// n = c * 2 - 1, with glTF's normal scale on x and y. Green is +Y (OpenGL / glTF convention).
+vec3 sampleTangentNormal(vec2 uv) {
+    vec3 n = texture(normalMap, uv).rgb * 2.0 - 1.0;
+#ifdef VARIANT_FLIP_GREEN // the wrong way: a DirectX (green-down) map read as if it were OpenGL
+    n.y = -n.y;
+#endif
+    return n * vec3(object.maps.x, object.maps.x, 1.0);
+}
+
+// Slide "Bump Mapping": look into the height map at the surface position and its neighbours and estimate
+// the height derivatives along T (+u) and B (toward the image top, -v), in height units per level-0 texel
+// times the strength (the unit of src/core/height_to_normal.h). Offsets follow the sampled mip level so the
+// differences stay one texel wide, and are divided back to level-0 texels.
+vec2 heightGradient(vec2 uv) {
+    float lod = max(textureQueryLod(heightMap, uv).x, 0.0);
+    float level = floor(lod + 0.5);
+    vec2 texel = exp2(level) / vec2(textureSize(heightMap, 0));
+    float right = textureLod(heightMap, uv + vec2(texel.x, 0.0), level).r;
+    float left = textureLod(heightMap, uv - vec2(texel.x, 0.0), level).r;
+    float up = textureLod(heightMap, uv - vec2(0.0, texel.y), level).r; // -v is up in the image
+    float down = textureLod(heightMap, uv + vec2(0.0, texel.y), level).r;
+    return object.maps.y * vec2(right - left, up - down) * 0.5 / exp2(level);
+}
+
+#endif

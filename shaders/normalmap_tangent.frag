@@ -1,0 +1,24 @@
+// Slide "Normal Mapping in tangent space" (per fragment): sample the compressed normal, uncompress
+// n = n * 2 - 1, normalise the vectors and light — L, V and N are all in tangent space, so there is no
+// matrix multiply per fragment.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "lib/object.glsl"
+#include "lib/frame.glsl"
+#include "lib/material.glsl"
+
+layout(location = 0) in vec3 inToLight;
+layout(location = 1) in vec3 inToEye;
+layout(location = 2) in vec2 inUv;
+layout(location = 0) out vec4 outColor;
+
+void main() {
+    vec4 base = materialBaseColor(inUv);
+    applyAlphaMask(base.a);
+    vec3 N = faceForward(perFragmentNormalize(sampleTangentNormal(inUv)));
+    vec3 L = perFragmentNormalize(inToLight);
+    vec3 V = perFragmentNormalize(inToEye);
+    SurfaceParams s = objectSurface();
+    s.baseColor = base.rgb;
+    outColor = vec4(shade(N, L, V, s, object.lightRadiance.rgb, object.ambient.rgb), 1.0);
+}

@@ -1,0 +1,21 @@
+// Slide "Normal Mapping in tangent space" (per vertex): L and V in object space (not normalised), the
+// object-to-UVW matrix as the inverse of [T B N] — its transpose, since the frame is orthonormal, with the
+// handedness in B — and L, V moved into UVW (tangent) space; only L and V are interpolated.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "lib/vertex_input.glsl"
+#include "lib/uniforms.h"
+#include "lib/frame.glsl"
+
+layout(location = 0) out vec3 outToLight; // tangent space
+layout(location = 1) out vec3 outToEye;   // tangent space
+layout(location = 2) out vec2 outUv;
+
+void main() {
+    Frame f = makeFrame(inNormal, inTangent);
+    mat3 objectToTangent = transpose(mat3(f.T, f.B, f.N));
+    outToLight = perVertexVector(objectToTangent * (object.lightPosition.xyz - inPosition));
+    outToEye = perVertexVector(objectToTangent * (object.eyePosition.xyz - inPosition));
+    outUv = inUv;
+    gl_Position = object.modelViewProjection * vec4(inPosition, 1.0);
+}

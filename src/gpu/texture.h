@@ -1,0 +1,44 @@
+// Sampled 2D textures: upload, mipmaps generated on the GPU by a blit chain, trilinear + anisotropic sampler.
+#pragma once
+
+#include <cstddef>
+
+#include <vulkan/vulkan.h>
+
+#include "gpu/context.h"
+#include "gpu/resources.h"
+
+namespace wrinkle::gpu {
+
+struct TextureDesc {
+    uint32_t width = 1;
+    uint32_t height = 1;
+    VkFormat format = VK_FORMAT_R8G8B8A8_UNORM; // _SRGB for colour, _UNORM / float for data (normals, heights)
+    std::size_t bytesPerTexel = 4;
+    bool mipmaps = true;
+    VkSamplerAddressMode addressMode = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    bool linearFilter = true;
+};
+
+class Texture {
+  public:
+    Texture() = default;
+    // `texels`: width * height * bytesPerTexel bytes, top row first.
+    Texture(const Context& context, const TextureDesc& desc, const void* texels);
+
+    VkImageView view() const { return image_.view(); }
+    VkSampler sampler() const { return sampler_; }
+    uint32_t mipLevels() const { return image_.desc().mipLevels; }
+    const TextureDesc& desc() const { return desc_; }
+
+  private:
+    TextureDesc desc_;
+    Image image_;
+    Handle<VkSampler> sampler_;
+};
+
+// The float format heights are sampled from on this device: R32_SFLOAT when it can be filtered and
+// blitted, else R16_SFLOAT (filtering and blits of R16_SFLOAT are required by the Vulkan spec).
+VkFormat heightTextureFormat(const Context& context);
+
+} // namespace wrinkle::gpu

@@ -1,0 +1,145 @@
+#include "render/material_cache.h"
+
+#include <cstring>
+
+#include "core/error.h"
+#include "gpu/check.h"
+#include "gpu/pipeline.h"
+
+namespace wrinkle::render {
+
+namespace {
+constexpr uint32_t kSetsPerPool = 128;
+constexpr uint32_t kBindings = 3;
+
+// float -> IEEE half, round to nearest even; heights are in [0, 1], so no overflow handling is needed
+// beyond clamping to the largest finite half.
+uint16_t floatToHalf(float value) {
+    uint32_t bits;
+    std::memcpy(&bits, &value, sizeof bits);
+    uint32_t sign = (bits >> 16) & 0x8000u;
+    int32_t exponent = int32_t((bits >> 23) & 0xffu) - 127 + 15;
+    uint32_t mantissa = bits & 0x7fffffu;
+    if (exponent <= 0) { // subnormal half (or zero)
+        if (exponent < -10) return uint16_t(sign);
+        mantissa |= 0x800000u;
+        uint32_t shift = uint32_t(14 - exponent);
+        uint32_t half = mantissa >> shift;
+        uint32_t rest = mantissa & ((1u << shift) - 1);
+        uint32_t halfway = 1u << (shift - 1);
+        if (rest > halfway || (rest == halfway && (half & 1u))) ++half;
+        return uint16_t(sign | half);
+    }
+    if (exponent >= 31) return uint16_t(sign | 0x7bffu);
+    uint32_t half = sign | (uint32_t(exponent) << 10) | (mantissa >> 13);
+    uint32_t rest = mantissa & 0x1fffu;
+    if (rest > 0x1000u || (rest == 0x1000u && (half & 1u))) ++half;
+    return uint16_t(half);
+}
+} // namespace
+
+MaterialCache::MaterialCache(const gpu::Context& context) : context_(context) {
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
+    for (uint32_t b = 0; b < kBindings; ++b)
+        bindings.push_back({b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+    layout_ = gpu::createDescriptorSetLayout(context, bindings);
+    white_ = std::make_shared<Image8>(1, 1, 4, 255);
+    auto flat = std::make_shared<Image8>(1, 1, 4, 255);
+    flat->at(0, 0, 0) = 128; // encodes (0, 0, 1) as round((n + 1) * 127.5)
+    flat->at(0, 0, 1) = 128;
+    flatNormal_ = flat;
+    zeroHeight_ = std::make_shared<ImageF>(1, 1, 1, 0.0f);
+}
+
+const gpu::Texture& MaterialCache::texture(const void* key, Kind kind, const MaterialMaps& maps) {
+    auto it = textures_.find({key, kind, maps.clampToEdge});
+    if (it != textures_.end()) return it->second;
+    gpu::TextureDesc desc;
+    desc.addressMode = maps.clampToEdge ? VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE : VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    gpu::Texture texture;
+    if (kind == Kind::Height) {
+        const auto* image = static_cast<const ImageF*>(key);
+        desc.width = uint32_t(image->width);
+        desc.height = uint32_t(image->height);
+        desc.format = gpu::heightTextureFormat(context_);
+        // One channel of heights, converted to the device's float format.
+        std::size_t count = std::size_t(image->width) * image->height;
+        if (desc.format == VK_FORMAT_R32_SFLOAT) {
+            std::vector<float> texels(count);
+            for (std::size_t i = 0; i < count; ++i) texels[i] = image->pixels[i * image->channels];
+            desc.bytesPerTexel = 4;
+            texture = gpu::Texture(context_, desc, texels.data());
+        } else {
+            std::vector<uint16_t> texels(count);
+            for (std::size_t i = 0; i < count; ++i) texels[i] = floatToHalf(image->pixels[i * image->channels]);
+            desc.bytesPerTexel = 2;
+            texture = gpu::Texture(context_, desc, texels.data());
+        }
+    } else {
+        const auto* image = static_cast<const Image8*>(key);
+        if (image->channels != 4) throw Error("material textures must be RGBA8 (got " +
+                                              std::to_string(image->channels) + " channels)");
+        desc.width = uint32_t(image->width);
+        desc.height = uint32_t(image->height);
+        desc.format = kind == Kind::Normal ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB;
+        texture = gpu::Texture(context_, desc, image->pixels.data());
+    }
+    return textures_.emplace(std::make_tuple(key, kind, maps.clampToEdge), std::move(texture)).first->second;
+}
+
+VkDescriptorSet MaterialCache::allocateSet() {
+    if (setsLeftInPool_ == 0) {
+        VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSetsPerPool * kBindings};
+        VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+        info.maxSets = kSetsPerPool;
+        info.poolSizeCount = 1;
+        info.pPoolSizes = &size;
+        VkDescriptorPool pool = VK_NULL_HANDLE;
+        WRINKLE_VK(vkCreateDescriptorPool(context_.device(), &info, nullptr, &pool));
+        VkDevice device = context_.device();
+        pools_.emplace_back(pool, [device](VkDescriptorPool p) { vkDestroyDescriptorPool(device, p, nullptr); });
+        setsLeftInPool_ = kSetsPerPool;
+    }
+    VkDescriptorSetLayout layout = layout_.get();
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = pools_.back().get();
+    alloc.descriptorSetCount = 1;
+    alloc.pSetLayouts = &layout;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    WRINKLE_VK(vkAllocateDescriptorSets(context_.device(), &alloc, &set));
+    --setsLeftInPool_;
+    return set;
+}
+
+VkDescriptorSet MaterialCache::descriptorSet(const MaterialMaps& maps, bool normalAsSrgb) {
+    const Image8* base = maps.baseColor ? maps.baseColor.get() : white_.get();
+    const Image8* normal = maps.normal ? maps.normal.get() : flatNormal_.get();
+    const ImageF* height = maps.height ? maps.height.get() : zeroHeight_.get();
+    auto key = std::make_tuple<const void*, const void*, const void*, bool, bool>(base, normal, height,
+                                                                                  bool(normalAsSrgb),
+                                                                                  bool(maps.clampToEdge));
+    if (auto it = sets_.find(key); it != sets_.end()) return it->second;
+    for (const auto& owner : {std::shared_ptr<const void>(maps.baseColor), std::shared_ptr<const void>(maps.normal),
+                              std::shared_ptr<const void>(maps.height)})
+        if (owner) owners_.push_back(owner);
+
+    const gpu::Texture* textures[kBindings] = {&texture(base, Kind::BaseColor, maps),
+                                               &texture(normal, normalAsSrgb ? Kind::NormalAsSrgb : Kind::Normal, maps),
+                                               &texture(height, Kind::Height, maps)};
+    VkDescriptorSet set = allocateSet();
+    VkDescriptorImageInfo infos[kBindings];
+    VkWriteDescriptorSet writes[kBindings];
+    for (uint32_t b = 0; b < kBindings; ++b) {
+        infos[b] = {textures[b]->sampler(), textures[b]->view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[b].dstSet = set;
+        writes[b].dstBinding = b;
+        writes[b].descriptorCount = 1;
+        writes[b].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        writes[b].pImageInfo = &infos[b];
+    }
+    vkUpdateDescriptorSets(context_.device(), kBindings, writes, 0, nullptr);
+    return sets_.emplace(key, set).first->second;
+}
+
+} // namespace wrinkle::render

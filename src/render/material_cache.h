@@ -1,0 +1,43 @@
+// The GPU side of materials: one texture per CPU image (uploaded once, mipmapped), and one descriptor set
+// (set 1: base colour, normal map, height map) per combination the scene draws.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <tuple>
+#include <vector>
+
+#include "gpu/context.h"
+#include "gpu/handle.h"
+#include "gpu/texture.h"
+#include "render/scene.h"
+
+namespace wrinkle::render {
+
+class MaterialCache {
+  public:
+    explicit MaterialCache(const gpu::Context& context);
+
+    VkDescriptorSetLayout layout() const { return layout_.get(); }
+    // `normalAsSrgb` is the srgb-normalmap variant: the normal map's bytes sampled through an _SRGB format,
+    // the mistake of treating data as colour.
+    VkDescriptorSet descriptorSet(const MaterialMaps& maps, bool normalAsSrgb);
+
+  private:
+    enum class Kind { BaseColor, Normal, NormalAsSrgb, Height };
+    const gpu::Texture& texture(const void* key, Kind kind, const MaterialMaps& maps);
+    VkDescriptorSet allocateSet();
+
+    const gpu::Context& context_;
+    gpu::Handle<VkDescriptorSetLayout> layout_;
+    std::vector<gpu::Handle<VkDescriptorPool>> pools_;
+    uint32_t setsLeftInPool_ = 0;
+    // Keeps the CPU images alive while their GPU copies are in use, so a key is never reused.
+    std::vector<std::shared_ptr<const void>> owners_;
+    std::map<std::tuple<const void*, Kind, bool>, gpu::Texture> textures_;
+    std::map<std::tuple<const void*, const void*, const void*, bool, bool>, VkDescriptorSet> sets_;
+    std::shared_ptr<const Image8> white_, flatNormal_;
+    std::shared_ptr<const ImageF> zeroHeight_;
+};
+
+} // namespace wrinkle::render
