@@ -1,0 +1,216 @@
+// Slide "Normal Mapping": height map → normal map (see height_to_normal.h for the conventions).
+//
+// Shape of the fast path: rows are split into one contiguous band per thread; each thread keeps the three
+// source rows a 3×3 filter needs as padded rows of floats (the border texel already resolved by wrap or
+// clamp, so the inner loops have no branches and vectorise), and turns them into normals one chunk of
+// pixels at a time, in three passes that each stay in L1: gradient → normal (SIMD), encode (SIMD),
+// interleave into RGB (one unaligned 4-byte store per pixel for 8-bit output).
+#include "core/height_to_normal.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <thread>
+#include <type_traits>
+#include <vector>
+
+#include "core/error.h"
+#include "core/height_to_normal_kernels.h"
+
+namespace wrinkle {
+namespace {
+
+using namespace h2n;
+
+template <typename In>
+constexpr double maxValueOf() {
+    if constexpr (std::is_floating_point_v<In>) return 1.0;
+    else return double(std::numeric_limits<In>::max());
+}
+
+// Integer heights are small and exact in float; float heights may be huge, so they get double math.
+template <typename In>
+using RealFor = std::conditional_t<std::is_floating_point_v<In>, double, float>;
+
+int wrapIndex(int i, int n, BorderWrap wrap) {
+    if (wrap == BorderWrap::Clamp) return std::clamp(i, 0, n - 1);
+    return ((i % n) + n) % n;
+}
+
+template <typename In, typename Real>
+void loadPaddedRow(const Image<In>& image, int row, int channel, BorderWrap wrap, Real* dst) {
+    const int w = image.width;
+    const int stride = image.channels;
+    const In* src = image.pixels.data() + image.index(0, row, channel);
+    if (stride == 1) { // the common single-channel case, in a loop simple enough to vectorise
+        const In* __restrict from = src;
+        Real* __restrict to = dst + 1;
+        for (int x = 0; x < w; ++x) to[x] = Real(from[x]);
+    } else {
+        for (int x = 0; x < w; ++x) dst[x + 1] = Real(src[std::size_t(x) * std::size_t(stride)]);
+    }
+    dst[0] = wrap == BorderWrap::Repeat ? dst[w] : dst[1];
+    dst[w + 1] = wrap == BorderWrap::Repeat ? dst[1] : dst[w];
+}
+
+// The three padded rows a band of rows slides through: each source row is converted once per band.
+template <typename Real>
+class RowWindow {
+  public:
+    explicit RowWindow(int width) {
+        for (auto& row : rows_) row.resize(std::size_t(width) + 2);
+    }
+    template <typename In>
+    const Real* get(const Image<In>& image, int row, int channel, BorderWrap wrap, std::array<int, 3> needed) {
+        for (int i = 0; i < 3; ++i)
+            if (ids_[i] == row) return rows_[i].data();
+        int slot = 0;
+        while (std::find(needed.begin(), needed.end(), ids_[slot]) != needed.end()) ++slot;
+        loadPaddedRow(image, row, channel, wrap, rows_[slot].data());
+        ids_[slot] = row;
+        return rows_[slot].data();
+    }
+
+  private:
+    std::array<std::vector<Real>, 3> rows_;
+    std::array<int, 3> ids_{-1, -1, -1};
+};
+
+template <HeightFilter F, typename In, typename Out>
+void convertBand(const Image<In>& height, Image<Out>& normal, const HeightToNormalOptions& options, int y0,
+                 int y1, RowWindow<RealFor<In>>& window, ChunkScratch& scratch) {
+    using Real = RealFor<In>;
+    const double k = double(options.strength) / (normaliser(F) * maxValueOf<In>()) * (options.invert ? -1 : 1);
+    const Real kx = Real(k), ky = Real(options.green == GreenAxis::YUp ? k : -k);
+    const int w = height.width, h = height.height, channel = options.channel;
+    for (int y = y0; y < y1; ++y) {
+        const int up = wrapIndex(y - 1, h, options.wrap), down = wrapIndex(y + 1, h, options.wrap);
+        const std::array<int, 3> needed{up, y, down};
+        const Real* a = window.get(height, up, channel, options.wrap, needed);
+        const Real* c = window.get(height, y, channel, options.wrap, needed);
+        const Real* b = window.get(height, down, channel, options.wrap, needed);
+        Out* rowOut = normal.pixels.data() + normal.index(0, y);
+        for (int x0 = 0; x0 < w; x0 += kChunk) {
+            const int n = std::min(kChunk, w - x0);
+            normalsOfChunk<F, std::is_same_v<Out, std::uint8_t>>(a + x0, c + x0, b + x0, n, kx, ky, options.simd,
+                                                                 scratch);
+            storeChunk(scratch, n, options.simd, rowOut + 3 * std::size_t(x0));
+        }
+    }
+    fenceStreamingStores(); // streaming stores are weakly ordered: publish them before the join
+}
+
+template <typename In>
+void requireFinite(const Image<In>& height, int channel) {
+    if constexpr (std::is_floating_point_v<In>) {
+        for (int y = 0; y < height.height; ++y)
+            for (int x = 0; x < height.width; ++x) {
+                In v = height.at(x, y, channel);
+                if (!std::isfinite(v))
+                    throw Error("height map has a non-finite value (" + std::string(std::isnan(v) ? "NaN" : "Inf") +
+                                ") at texel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                "): heights must be finite numbers");
+            }
+    }
+}
+
+template <typename In>
+void validate(const Image<In>& height, const HeightToNormalOptions& options) {
+    if (height.width < 1 || height.height < 1)
+        throw Error("height map is empty (" + std::to_string(height.width) + "x" + std::to_string(height.height) +
+                    ")");
+    if (height.channels < 1 ||
+        height.pixels.size() != std::size_t(height.width) * std::size_t(height.height) * std::size_t(height.channels))
+        throw Error("height map's pixel buffer does not match its " + std::to_string(height.width) + "x" +
+                    std::to_string(height.height) + "x" + std::to_string(height.channels) + " shape");
+    if (options.channel < 0 || options.channel >= height.channels)
+        throw Error("height channel " + std::to_string(options.channel) + " does not exist (the image has " +
+                    std::to_string(height.channels) + ")");
+    if (!std::isfinite(options.strength) || options.strength <= 0.0f || options.strength > kMaxStrength)
+        throw Error("strength " + std::to_string(options.strength) + " is outside (0, 1e6]");
+    requireFinite(height, options.channel);
+}
+
+template <HeightFilter F, typename In, typename Out>
+void convertAll(const Image<In>& height, Image<Out>& normal, const HeightToNormalOptions& options) {
+    int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    threads = std::clamp(threads, 1, std::max(1, height.height / 8)); // a thread needs rows to be worth it
+    // Every allocation happens here, on the calling thread: a worker cannot throw.
+    std::vector<RowWindow<RealFor<In>>> windows;
+    windows.reserve(std::size_t(threads));
+    for (int t = 0; t < threads; ++t) windows.emplace_back(height.width);
+    std::vector<ChunkScratch> scratch(static_cast<std::size_t>(threads));
+    auto band = [&](int t) {
+        int y0 = int(std::int64_t(height.height) * t / threads);
+        int y1 = int(std::int64_t(height.height) * (t + 1) / threads);
+        convertBand<F>(height, normal, options, y0, y1, windows[std::size_t(t)], scratch[std::size_t(t)]);
+    };
+    std::vector<std::thread> workers;
+    workers.reserve(std::size_t(threads - 1));
+    for (int t = 1; t < threads; ++t) workers.emplace_back(band, t);
+    band(0);
+    for (auto& worker : workers) worker.join();
+}
+
+} // namespace
+
+template <typename In, typename Out>
+void heightToNormal(const Image<In>& height, Image<Out>& normal, const HeightToNormalOptions& options) {
+    validate(height, options);
+    if (normal.width != height.width || normal.height != height.height || normal.channels != 3 ||
+        normal.pixels.size() != std::size_t(height.width) * std::size_t(height.height) * 3)
+        normal = Image<Out>(height.width, height.height, 3);
+    switch (options.filter) {
+    case HeightFilter::Central: return convertAll<HeightFilter::Central>(height, normal, options);
+    case HeightFilter::Sobel: return convertAll<HeightFilter::Sobel>(height, normal, options);
+    case HeightFilter::Scharr: return convertAll<HeightFilter::Scharr>(height, normal, options);
+    }
+}
+
+#define WRINKLE_INSTANTIATE_H2N(In, Out)                                                                      \
+    template void heightToNormal<In, Out>(const Image<In>&, Image<Out>&, const HeightToNormalOptions&);
+#define WRINKLE_INSTANTIATE_H2N_ALL_OUT(In)                                                                   \
+    WRINKLE_INSTANTIATE_H2N(In, std::uint8_t)                                                                 \
+    WRINKLE_INSTANTIATE_H2N(In, std::uint16_t)                                                                \
+    WRINKLE_INSTANTIATE_H2N(In, float)
+WRINKLE_INSTANTIATE_H2N_ALL_OUT(std::uint8_t)
+WRINKLE_INSTANTIATE_H2N_ALL_OUT(std::uint16_t)
+WRINKLE_INSTANTIATE_H2N_ALL_OUT(float)
+#undef WRINKLE_INSTANTIATE_H2N_ALL_OUT
+#undef WRINKLE_INSTANTIATE_H2N
+
+glm::dvec2 referenceGradient(const ImageF& height, int x, int y, HeightFilter filter, BorderWrap wrap,
+                             int channel) {
+    auto h = [&](int dx, int dy) {
+        return double(height.at(wrapIndex(x + dx, height.width, wrap), wrapIndex(y + dy, height.height, wrap),
+                                channel));
+    };
+    h2n::Taps t = h2n::tapsOf(filter);
+    double gx = t.centre * (h(1, 0) - h(-1, 0)) + t.side * ((h(1, -1) - h(-1, -1)) + (h(1, 1) - h(-1, 1)));
+    double gy = t.centre * (h(0, -1) - h(0, 1)) + t.side * ((h(-1, -1) - h(-1, 1)) + (h(1, -1) - h(1, 1)));
+    return glm::dvec2(gx, gy) / h2n::normaliser(filter);
+}
+
+std::uint8_t encodeNormal8(float n) { return h2n::encode8(n); }
+std::uint16_t encodeNormal16(float n) { return h2n::encode16(n); }
+
+double worstQuantisationAngle(int bits) {
+    double step = 2.0 / (std::ldexp(1.0, bits) - 1.0);
+    return std::asin(std::sqrt(3.0) * step / 2.0);
+}
+
+std::string toString(HeightFilter filter) {
+    switch (filter) {
+    case HeightFilter::Sobel: return "sobel";
+    case HeightFilter::Scharr: return "scharr";
+    case HeightFilter::Central: break;
+    }
+    return "central";
+}
+std::string toString(BorderWrap wrap) { return wrap == BorderWrap::Clamp ? "clamp" : "repeat"; }
+std::string toString(GreenAxis green) { return green == GreenAxis::YDown ? "y-down" : "y-up"; }
+
+} // namespace wrinkle
