@@ -20,13 +20,18 @@ function(wrinkle_test_suite name dir)
   add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_env.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${WRINKLE_TEST_ENV}"
+  # ENVIRONMENT is a list: its semicolons must survive gtest_discover_tests' argument parsing.
+  string(REPLACE ";" "\\\\\\\\\\;" test_env "${WRINKLE_TEST_ENV}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${test_env}"
                        LABELS ${dir})
 endfunction()
 
 wrinkle_test_suite(wrinkle_core_tests core wrinkle_core)
 wrinkle_test_suite(wrinkle_io_tests io wrinkle_io)
-wrinkle_test_suite(wrinkle_gpu_tests gpu wrinkle_render wrinkle_io wrinkle_compare)
+wrinkle_test_suite(wrinkle_gpu_tests gpu wrinkle_app wrinkle_render wrinkle_io wrinkle_compare)
+if(TARGET wrinkle_gpu_tests)
+  target_compile_definitions(wrinkle_gpu_tests PRIVATE WRINKLE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+endif()
 wrinkle_test_suite(wrinkle_app_tests app wrinkle_app)
 
 if(WRINKLE_BUILD_BENCHMARKS)

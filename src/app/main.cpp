@@ -14,6 +14,7 @@ constexpr const char* kUsage = R"(usage: wrinkle COMMAND [options]   (wrinkle CO
 commands:
   render         render a scene headless to an image (PNG, EXR, TIFF)
   height2normal  convert a height map into a normal map
+  compare        compare two images: metrics, thresholds, diff pictures (exit 1 when over)
 )";
 } // namespace
 
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
     try {
         if (command == "render") return wrinkle::app::runRender(args);
         if (command == "height2normal") return wrinkle::app::runHeight2Normal(args);
+        if (command == "compare") return wrinkle::app::runCompare(args);
         std::fprintf(stderr, "wrinkle: unknown command '%s'\n%s", command.c_str(), kUsage);
         return 2;
     } catch (const wrinkle::app::UsageError& e) {

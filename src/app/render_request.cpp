@@ -1,0 +1,66 @@
+#include "app/render_request.h"
+
+#include "app/gpu_session.h"
+#include "app/scene_builder.h"
+#include "core/error.h"
+
+namespace wrinkle::app {
+
+std::set<std::string> renderOptionNames() {
+    std::set<std::string> names{"mode", "brdf", "variant", "size", "msaa", "output"};
+    names.insert(sceneOptionNames().begin(), sceneOptionNames().end());
+    names.insert(gpuOptionNames().begin(), gpuOptionNames().end());
+    return names;
+}
+
+std::set<std::string> renderSwitchNames() {
+    std::set<std::string> names{"all-modes"};
+    names.insert(gpuSwitchNames().begin(), gpuSwitchNames().end());
+    return names;
+}
+
+const char* renderOptionsHelp() {
+    return R"(rendering:
+  --mode NAME            flat, vertex, fragment (default), bump, normalmap-object, normalmap-tangent,
+                         debug-normal, debug-tangent, debug-bitangent, debug-handedness, debug-uv,
+                         debug-normalmap-texel, debug-height
+  --brdf NAME            blinn-phong (default), cook-torrance
+  --variant NAME         a wrong way the lecture warns about, to measure it: none (default),
+                         normalize-per-vertex, no-fragment-normalize (fragment, bump, normalmap-*),
+                         srgb-normalmap (normalmap-*), flip-green, ignore-handedness (bump, normalmap-*)
+  --all-modes            render every mode x BRDF into one labelled contact sheet
+  --size WxH             image size, or each cell's size with --all-modes (default 512x512; sheet 256x256)
+  --msaa N               1 (default) or 4 samples per pixel
+  -o, --output FILE      the image to write
+)";
+}
+
+std::vector<std::string> expandShortOptions(std::vector<std::string> args) {
+    for (auto& a : args)
+        if (a == "-o") a = "--output";
+    return args;
+}
+
+RenderRequest parseRenderRequest(const Args& args) {
+    if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
+    RenderRequest request;
+    request.allModes = args.flag("all-modes");
+    render::DrawSettings& settings = request.settings;
+    settings.mode = args.getChoice("mode", "fragment", render::modeNames());
+    settings.brdf = render::parseBrdf(args.getChoice("brdf", "blinn-phong", render::brdfNames()));
+    settings.variant = args.getChoice("variant", "none", render::variantNames());
+    try {
+        render::findVariant(settings.variant, settings.mode);
+    } catch (const Error& e) {
+        throw UsageError(e.what()); // a variant for another mode is a usage error
+    }
+    request.size = args.getSize("size", request.allModes ? glm::ivec2(256, 256) : glm::ivec2(512, 512), 1 << 16);
+    int msaa = args.getInt("msaa", 1, 1, 4);
+    if (msaa != 1 && msaa != 4) throw UsageError("--msaa must be 1 or 4");
+    request.samples = msaa == 4 ? VK_SAMPLE_COUNT_4_BIT : VK_SAMPLE_COUNT_1_BIT;
+    request.scene = buildScene(args, request.allModes || render::findMode(settings.mode).needsUvs);
+    if (auto output = args.get("output")) request.output = *output;
+    return request;
+}
+
+} // namespace wrinkle::app

@@ -1,0 +1,21 @@
+// The golden suite's table (tests/golden/cases.txt): one readable line per case.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace wrinkle::test {
+
+struct GoldenCase {
+    std::string name;
+    double maxMean = 0.0;
+    double maxAbs = 0.0;
+    std::string twin; // a variant name, "mode=NAME", or "" for none
+    std::vector<std::string> renderArgs;
+};
+
+std::filesystem::path goldenDir();
+std::vector<GoldenCase> loadGoldenCases();
+
+} // namespace wrinkle::test

@@ -1,0 +1,125 @@
+// The golden image suite: every case of tests/golden/cases.txt rendered and compared with its golden
+// image, and its must-fail twin compared with the same golden and tolerance (it must fail). On failure the
+// actual, diff and strip images and an HTML report land in <build>/test-output/golden/.
+// WRINKLE_UPDATE_GOLDENS=1 (scripts/update_goldens.sh) writes the goldens instead.
+#include <cstdlib>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "app/render_request.h"
+#include "compare/diff_images.h"
+#include "compare/metrics.h"
+#include "gpu/golden_cases.h"
+#include "gpu/gpu_fixture.h"
+#include "io/image_io.h"
+#include "support/test_env.h"
+
+namespace wrinkle::test {
+namespace {
+
+bool updating() {
+    const char* v = std::getenv("WRINKLE_UPDATE_GOLDENS");
+    return v != nullptr && std::string(v) == "1";
+}
+
+std::filesystem::path reportDir() {
+    const char* root = std::getenv("WRINKLE_TEST_OUTPUT");
+    auto dir = std::filesystem::path(root ? root : "test-output") / "golden";
+    std::filesystem::create_directories(dir / "cases");
+    return dir;
+}
+
+// Each failing case leaves one HTML fragment; every writer rebuilds the index from all fragments, so the
+// report is whole whichever ctest process finishes last. A passing case removes its fragment.
+void updateReport(const GoldenCase& c, const std::string& fragment) {
+    auto dir = reportDir();
+    auto piece = dir / "cases" / (c.name + ".html");
+    if (fragment.empty()) {
+        std::filesystem::remove(piece);
+    } else {
+        std::ofstream(piece) << fragment;
+    }
+    std::ofstream index(dir / "report.html");
+    index << "<!doctype html><html><head><meta charset='utf-8'><title>wrinkle golden failures</title>"
+             "<style>body{font:14px sans-serif;background:#111;color:#ddd}img{image-rendering:pixelated;"
+             "width:100%}section{margin:1em 0;border-top:1px solid #444}</style></head><body>"
+             "<h1>wrinkle golden suite: failing cases</h1>\n";
+    int failures = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir / "cases")) {
+        std::ifstream in(entry.path());
+        index << in.rdbuf() << "\n";
+        ++failures;
+    }
+    if (failures == 0) index << "<p>none</p>";
+    index << "</body></html>\n";
+}
+
+app::RenderRequest requestFor(const std::vector<std::string>& argv) {
+    app::Args args(argv, app::renderSwitchNames(), app::renderOptionNames());
+    return app::parseRenderRequest(args);
+}
+
+} // namespace
+
+class Golden : public GpuTest, public ::testing::WithParamInterface<GoldenCase> {
+  protected:
+    Image8 renderCase(const std::vector<std::string>& argv) {
+        app::RenderRequest r = requestFor(argv);
+        return render(r.scene, r.settings, r.size.x, r.size.y, r.samples);
+    }
+};
+
+TEST_P(Golden, MatchesItsGoldenAndItsTwinDoesNot) {
+    const GoldenCase& c = GetParam();
+    auto goldenPath = goldenDir() / (c.name + ".png");
+    Image8 actual = renderCase(c.renderArgs);
+    if (updating()) {
+        io::writeImage(goldenPath, actual);
+        std::printf("wrote %s\n", goldenPath.string().c_str());
+        return;
+    }
+    ASSERT_TRUE(std::filesystem::exists(goldenPath)) << "missing golden " << goldenPath
+                                                     << " (scripts/update_goldens.sh makes it)";
+    Image8 golden = io::readImage8(goldenPath);
+    auto m = compare::compareImages(golden, actual);
+    bool pass = m.meanAbs <= c.maxMean && m.maxAbs <= c.maxAbs;
+    std::printf("%s: %s\n", c.name.c_str(), compare::describe(m).c_str());
+    if (!pass) {
+        auto dir = reportDir();
+        Image8 heat = compare::heatMap(golden, actual);
+        io::writeImage(dir / (c.name + "-actual.png"), actual);
+        io::writeImage(dir / (c.name + "-diff.png"), heat);
+        io::writeImage(dir / (c.name + "-strip.png"), compare::sideBySide(golden, actual, heat));
+        updateReport(c, "<section><h2>" + c.name + "</h2><p>" + compare::describe(m) + " — tolerance mean " +
+                            std::to_string(c.maxMean) + ", max " + std::to_string(c.maxAbs) +
+                            "</p><p>expected | actual | diff</p><img src='" + c.name + "-strip.png'></section>");
+    } else {
+        updateReport(c, "");
+    }
+    EXPECT_TRUE(pass) << c.name << " differs from its golden: " << compare::describe(m) << "; report in "
+                      << (reportDir() / "report.html");
+
+    if (c.twin.empty()) return;
+    std::vector<std::string> twinArgs = c.renderArgs;
+    if (c.twin.rfind("mode=", 0) == 0) {
+        twinArgs.push_back("--mode");
+        twinArgs.push_back(c.twin.substr(5));
+    } else {
+        twinArgs.push_back("--variant");
+        twinArgs.push_back(c.twin);
+    }
+    auto t = compare::compareImages(golden, renderCase(twinArgs));
+    EXPECT_FALSE(t.meanAbs <= c.maxMean && t.maxAbs <= c.maxAbs)
+        << "must-fail twin '" << c.twin << "' of " << c.name << " passed: " << compare::describe(t);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, Golden, ::testing::ValuesIn(loadGoldenCases()),
+                         [](const ::testing::TestParamInfo<GoldenCase>& info) {
+                             std::string name = info.param.name;
+                             for (char& ch : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return name;
+                         });
+
+} // namespace wrinkle::test
