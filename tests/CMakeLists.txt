@@ -20,8 +20,10 @@ function(wrinkle_test_suite name dir)
   add_executable(${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_env.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-  # ENVIRONMENT is a list: its semicolons must survive gtest_discover_tests' argument parsing.
-  string(REPLACE ";" "\\\\\\\\\\;" test_env "${WRINKLE_TEST_ENV}")
+  # ENVIRONMENT is a list; gtest_discover_tests (CMake 3.25) re-expands it unquoted several times on its way
+  # into set_tests_properties, each eating a level of escaping: these 16 backslashes end as a plain ';'.
+  # Check with `ctest --show-only=json-v1` (every WRINKLE_* variable listed) after touching this.
+  string(REPLACE ";" "\\\\\\\\\\\\\\\\;" test_env "${WRINKLE_TEST_ENV}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${test_env}"
                        LABELS ${dir})
 endfunction()
