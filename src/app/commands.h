@@ -10,5 +10,6 @@ namespace wrinkle::app {
 int runRender(const std::vector<std::string>& args);
 int runHeight2Normal(const std::vector<std::string>& args);
 int runCompare(const std::vector<std::string>& args);
+int runBench(const std::vector<std::string>& args);
 
 } // namespace wrinkle::app

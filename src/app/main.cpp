@@ -15,6 +15,7 @@ commands:
   render         render a scene headless to an image (PNG, EXR, TIFF)
   height2normal  convert a height map into a normal map
   compare        compare two images: metrics, thresholds, diff pictures (exit 1 when over)
+  bench          GPU time per frame of each mode, against flat in the same run
 )";
 } // namespace
 
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
         if (command == "render") return wrinkle::app::runRender(args);
         if (command == "height2normal") return wrinkle::app::runHeight2Normal(args);
         if (command == "compare") return wrinkle::app::runCompare(args);
+        if (command == "bench") return wrinkle::app::runBench(args);
         std::fprintf(stderr, "wrinkle: unknown command '%s'\n%s", command.c_str(), kUsage);
         return 2;
     } catch (const wrinkle::app::UsageError& e) {

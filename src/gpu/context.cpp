@@ -170,6 +170,8 @@ void Context::createDevice(bool presentation) {
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     features.pNext = &features13;
     features.features.samplerAnisotropy = supported.features.samplerAnisotropy;
+    features.features.pipelineStatisticsQuery = supported.features.pipelineStatisticsQuery;
+    pipelineStatistics_ = supported.features.pipelineStatisticsQuery == VK_TRUE;
 
     float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -38,6 +38,7 @@ class Context {
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
     std::string deviceName() const { return properties_.deviceName; }
     bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+    bool pipelineStatisticsEnabled() const { return pipelineStatistics_; }
 
     // Validation messages (warnings and errors) seen so far; tests require zero.
     int validationMessageCount() const { return messageCount_.load(); }
@@ -68,6 +69,7 @@ class Context {
     std::atomic<int> messageCount_{0};
     std::vector<std::string> messages_;
     bool printMessages_ = true;
+    bool pipelineStatistics_ = false;
 };
 
 } // namespace wrinkle::gpu

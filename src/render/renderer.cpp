@@ -174,7 +174,8 @@ void Renderer::recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCo
     slot.buffer.flush();
 }
 
-void Renderer::recordFrame(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings) {
+void Renderer::drawFrame(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings,
+                         const gpu::GpuTimer* timer, bool readback) {
     const auto& desc = target.desc();
     VkFormat format = target.format();
     // Compile before recording: errors never leave a half-open command buffer.
@@ -183,20 +184,22 @@ void Renderer::recordFrame(gpu::RenderTarget& target, const Scene& scene, const 
     const float clear[4] = {float(WRINKLE_BACKGROUND_R), float(WRINKLE_BACKGROUND_G), float(WRINKLE_BACKGROUND_B),
                             1.0f};
     context_.submitAndWait([&](VkCommandBuffer cmd) {
+        if (timer != nullptr) timer->begin(cmd);
         target.beginRendering(cmd, clear);
         recordDraws(cmd, format, desc.samples, aspect, scene, settings, 0);
         target.endRendering(cmd);
-        target.recordReadback(cmd);
+        if (timer != nullptr) timer->end(cmd);
+        if (readback) target.recordReadback(cmd);
     });
 }
 
 Image8 Renderer::render(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings) {
-    recordFrame(target, scene, settings);
+    drawFrame(target, scene, settings);
     return target.readback8();
 }
 
 ImageF Renderer::renderLinear(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings) {
-    recordFrame(target, scene, settings);
+    drawFrame(target, scene, settings);
     return target.readbackFloat();
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/image.h"
 #include "gpu/context.h"
+#include "gpu/gpu_timer.h"
 #include "gpu/pipeline.h"
 #include "gpu/render_target.h"
 #include "gpu/resources.h"
@@ -48,6 +49,11 @@ class Renderer {
     void recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCountFlagBits samples, float aspect,
                      const Scene& scene, const DrawSettings& settings, uint32_t frameSlot = 0);
 
+    // Headless: clear, draw, optionally read back, and wait. With a timer, the timed stretch is the
+    // rendering alone (clear + draws), not the readback.
+    void drawFrame(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings,
+                   const gpu::GpuTimer* timer = nullptr, bool readback = true);
+
     // Headless: clear, draw, read back, wait. Returns the sRGB-encoded RGBA8 image.
     Image8 render(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings);
     ImageF renderLinear(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings);
@@ -70,7 +76,6 @@ class Renderer {
                         bool doubleSided);
     const GpuMesh& gpuMesh(const std::shared_ptr<const Mesh>& mesh);
     UniformSlot& uniformSlot(uint32_t frameSlot, std::size_t objectCount);
-    void recordFrame(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings);
 
     const gpu::Context& context_;
     gpu::ShaderCompiler& compiler_;

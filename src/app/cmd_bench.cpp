@@ -1,0 +1,152 @@
+// `wrinkle bench`: GPU time per frame of each mode after warm-up (lavapipe JITs shaders on first draw),
+// median / p10 / p90, and the ratio to `flat` measured in the same run — the lecture's cost claims.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "app/args.h"
+#include "app/commands.h"
+#include "app/gpu_session.h"
+#include "app/render_request.h"
+#include "app/scene_builder.h"
+#include "core/error.h"
+#include "gpu/gpu_timer.h"
+#include "gpu/render_target.h"
+
+namespace wrinkle::app {
+
+namespace {
+constexpr const char* kBenchHelp = R"(usage: wrinkle bench [options]
+
+Times each mode on the GPU (timestamp queries around clear + draws; no readback), after warm-up frames.
+Prints median, p10 and p90 milliseconds per frame and the ratio of each median to flat's, all from one run.
+
+  --modes A,B,...        modes to time (default flat,vertex,fragment,bump,normalmap-object,normalmap-tangent;
+                         flat is always timed first as the floor)
+  --brdf NAME            blinn-phong (default), cook-torrance, or both
+  --variant NAME         time a wrong-way variant instead (modes it does not apply to are skipped)
+  --size WxH             target size (default 1024x1024)
+  --frames N             timed frames per mode (default 200)
+  --warmup N             untimed frames per mode first (default 10)
+  --json FILE            also write the results as JSON
+)";
+
+struct Result {
+    std::string mode, brdf;
+    double median = 0, p10 = 0, p90 = 0;
+    uint64_t fragments = 0;
+};
+
+double percentile(std::vector<double> values, double p) {
+    std::sort(values.begin(), values.end());
+    double index = p * double(values.size() - 1);
+    std::size_t lo = std::size_t(index), hi = std::min(lo + 1, values.size() - 1);
+    return values[lo] + (values[hi] - values[lo]) * (index - double(lo));
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream stream(text);
+    for (std::string item; std::getline(stream, item, ',');)
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+} // namespace
+
+int runBench(const std::vector<std::string>& argv) {
+    for (const auto& a : argv)
+        if (a == "--help" || a == "-h") {
+            std::printf("%s\n%s\n%s", kBenchHelp, sceneOptionsHelp(), gpuOptionsHelp());
+            return 0;
+        }
+    std::set<std::string> options = renderOptionNames();
+    options.insert({"modes", "frames", "warmup", "json"});
+    Args args(argv, renderSwitchNames(), options);
+    std::vector<std::string> modes =
+        splitList(args.get("modes", "flat,vertex,fragment,bump,normalmap-object,normalmap-tangent"));
+    auto valid = render::modeNames();
+    for (const auto& m : modes)
+        if (std::find(valid.begin(), valid.end(), m) == valid.end())
+            throw UsageError("unknown mode '" + m + "' in --modes; valid: " + joinChoices(valid));
+    modes.erase(std::remove(modes.begin(), modes.end(), "flat"), modes.end());
+    modes.insert(modes.begin(), "flat");
+    std::string brdfChoice = args.getChoice("brdf", "blinn-phong", {"blinn-phong", "cook-torrance", "both"});
+    std::vector<std::string> brdfs =
+        brdfChoice == "both" ? std::vector<std::string>{"blinn-phong", "cook-torrance"} : std::vector{brdfChoice};
+    std::string variant = args.getChoice("variant", "none", render::variantNames());
+    glm::ivec2 size = args.getSize("size", {1024, 1024}, 1 << 16);
+    int frames = args.getInt("frames", 200, 1, 1000000);
+    int warmup = args.getInt("warmup", 10, 0, 100000);
+    render::Scene scene = buildScene(args, true);
+
+    GpuSession session = openGpuSession(args);
+    gpu::RenderTarget target(*session.context, {uint32_t(size.x), uint32_t(size.y), gpu::ColorEncoding::Srgb8,
+                                                VK_SAMPLE_COUNT_1_BIT});
+    gpu::GpuTimer timer(*session.context);
+    bool progress = isatty(STDERR_FILENO) != 0;
+    std::vector<Result> results;
+    std::size_t triangles = 0;
+    for (const auto& o : scene.objects) triangles += o.mesh->triangleCount();
+
+    for (const auto& mode : modes) {
+        for (const auto& brdfName : brdfs) {
+            if (!render::findMode(mode).lit && brdfName != brdfs[0]) continue;
+            render::DrawSettings settings{mode, render::parseBrdf(brdfName), "none"};
+            const render::VariantInfo* v = nullptr;
+            try {
+                v = render::findVariant(variant, mode);
+            } catch (const Error&) {
+                continue; // the variant does not apply to this mode
+            }
+            if (v != nullptr) settings.variant = variant;
+            for (int i = 0; i < warmup; ++i) session.renderer->drawFrame(target, scene, settings, nullptr, false);
+            std::vector<double> times;
+            Result r{mode, render::findMode(mode).lit ? brdfName : "-"};
+            for (int i = 0; i < frames; ++i) {
+                session.renderer->drawFrame(target, scene, settings, &timer, false);
+                times.push_back(timer.milliseconds());
+                if (progress && (i % 10 == 0 || i + 1 == frames))
+                    std::fprintf(stderr, "\r%-20s %-14s %5d/%d", mode.c_str(), r.brdf.c_str(), i + 1, frames);
+            }
+            r.median = percentile(times, 0.5);
+            r.p10 = percentile(times, 0.1);
+            r.p90 = percentile(times, 0.9);
+            r.fragments = timer.fragmentInvocations().value_or(0);
+            results.push_back(r);
+        }
+    }
+    if (progress) std::fprintf(stderr, "\r%60s\r", "");
+
+    double floor = results.front().median;
+    std::printf("wrinkle bench: %dx%d, %zu triangles, %d frames after %d warm-up, on %s\n", size.x, size.y, triangles,
+                frames, warmup, session.context->deviceName().c_str());
+    std::printf("%-20s %-14s %10s %10s %10s %9s %12s\n", "mode", "brdf", "median ms", "p10 ms", "p90 ms", "vs flat",
+                "fragments");
+    for (const auto& r : results)
+        std::printf("%-20s %-14s %10.3f %10.3f %10.3f %8.2fx %12llu\n", r.mode.c_str(), r.brdf.c_str(), r.median, r.p10,
+                    r.p90, r.median / floor, (unsigned long long)r.fragments);
+
+    if (auto path = args.get("json")) {
+        std::ostringstream json;
+        json << "{\"device\": \"" << session.context->deviceName() << "\", \"width\": " << size.x
+             << ", \"height\": " << size.y << ", \"triangles\": " << triangles << ", \"frames\": " << frames
+             << ", \"warmup\": " << warmup << ", \"results\": [";
+        for (std::size_t i = 0; i < results.size(); ++i) {
+            const auto& r = results[i];
+            json << (i ? ", " : "") << "{\"mode\": \"" << r.mode << "\", \"brdf\": \"" << r.brdf
+                 << "\", \"median_ms\": " << r.median << ", \"p10_ms\": " << r.p10 << ", \"p90_ms\": " << r.p90
+                 << ", \"ratio_to_flat\": " << r.median / floor << ", \"fragments\": " << r.fragments << "}";
+        }
+        json << "]}\n";
+        std::filesystem::path out(*path), tmp = out;
+        tmp += ".tmp";
+        std::ofstream(tmp) << json.str();
+        std::filesystem::rename(tmp, out);
+    }
+    if (session.validationMessages() > 0) return 1;
+    return 0;
+}
+
+} // namespace wrinkle::app
