@@ -14,21 +14,47 @@ namespace wrinkle::io {
 struct ImageLimits {
     int maxSide = 16384;
     long long maxPixels = 256LL * 1024 * 1024;
+    int maxChannels = 16;
+};
+
+// How a file stores its pixels: 8-bit and 16-bit unsigned integers keep their type; everything else
+// (half, float, 32-bit integers, ...) counts as Float.
+enum class PixelType { UInt8, UInt16, Float };
+
+// What a file says about itself, read from its header only (no pixels decoded), limits checked.
+struct ImageInfo {
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+    PixelType pixelType = PixelType::UInt8;
+    int bitsPerSample = 8;
+    std::string formatName;                                    // OIIO's name: "png", "tiff", "openexr", ...
+    std::vector<std::pair<std::string, std::string>> metadata; // every string attribute in the header
+
+    // The value of a string attribute, or "" when the file has none by that name (case-insensitive).
+    std::string find(const std::string& key) const;
 };
 
 struct WriteOptions {
     // Key/value pairs stored in the file's metadata (e.g. "wrinkle:convention" = "y-up").
     std::vector<std::pair<std::string, std::string>> metadata;
     int pngCompression = 1; // zlib level; 1 is ~6x faster than OIIO's default on noisy images
+    // OIIO "compression" for TIFF and EXR files: "none" is fastest; "zip" is smaller (TIFF, EXR).
+    std::string tiffCompression = "zip";
+    std::string exrCompression = "none";
 };
+
+ImageInfo readImageInfo(const std::filesystem::path& path, const ImageLimits& limits = {});
 
 // Reads every channel, converted to float in [0,1] for integer formats (floats are kept as they are).
 // Throws wrinkle::Error with a one-line message naming the file on any failure.
 ImageF readImageFloat(const std::filesystem::path& path, const ImageLimits& limits = {});
 Image8 readImage8(const std::filesystem::path& path, const ImageLimits& limits = {});
+Image16 readImage16(const std::filesystem::path& path, const ImageLimits& limits = {});
 
-// Writes to a temporary file beside `path`, then renames it over `path`: a failure leaves nothing behind.
-// The format follows the extension (.png, .tif/.tiff, .exr, .jpg, ...). Throws wrinkle::Error.
+// Writes to a temporary file beside `path`, then renames it over `path`: a failure leaves nothing behind
+// (and an older file at `path` untouched). The format follows the extension (.png, .tif/.tiff, .exr, .jpg,
+// ...); OIIO converts the pixels to a type the format can hold. Throws wrinkle::Error.
 void writeImage(const std::filesystem::path& path, const Image8& image, const WriteOptions& options = {});
 void writeImage(const std::filesystem::path& path, const Image16& image, const WriteOptions& options = {});
 void writeImage(const std::filesystem::path& path, const ImageF& image, const WriteOptions& options = {});
