@@ -24,8 +24,13 @@ function(wrinkle_test_suite name dir)
   # into set_tests_properties, each eating a level of escaping: these 16 backslashes end as a plain ';'.
   # Check with `ctest --show-only=json-v1` (every WRINKLE_* variable listed) after touching this.
   string(REPLACE ";" "\\\\\\\\\\\\\\\\;" test_env "${WRINKLE_TEST_ENV}")
+  # Viewer tests each start an X server with `xvfb-run -a`, whose free-display pick races: one at a time.
+  set(serial FALSE)
+  if(dir STREQUAL "viewer")
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${test_env}"
-                       LABELS ${dir})
+                       LABELS ${dir} RUN_SERIAL ${serial})
 endfunction()
 
 wrinkle_test_suite(wrinkle_core_tests core wrinkle_core)
@@ -35,6 +40,7 @@ if(TARGET wrinkle_gpu_tests)
   target_compile_definitions(wrinkle_gpu_tests PRIVATE WRINKLE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 endif()
 wrinkle_test_suite(wrinkle_app_tests app wrinkle_app)
+wrinkle_test_suite(wrinkle_viewer_tests viewer wrinkle_io wrinkle_compare)
 
 if(WRINKLE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -11,5 +11,6 @@ int runRender(const std::vector<std::string>& args);
 int runHeight2Normal(const std::vector<std::string>& args);
 int runCompare(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
+int runView(const std::vector<std::string>& args);
 
 } // namespace wrinkle::app

@@ -16,6 +16,7 @@ commands:
   height2normal  convert a height map into a normal map
   compare        compare two images: metrics, thresholds, diff pictures (exit 1 when over)
   bench          GPU time per frame of each mode, against flat in the same run
+  view           interactive viewer (GLFW window): orbit camera, mode keys, hot reload, screenshots
 )";
 } // namespace
 
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
         if (command == "height2normal") return wrinkle::app::runHeight2Normal(args);
         if (command == "compare") return wrinkle::app::runCompare(args);
         if (command == "bench") return wrinkle::app::runBench(args);
+        if (command == "view") return wrinkle::app::runView(args);
         std::fprintf(stderr, "wrinkle: unknown command '%s'\n%s", command.c_str(), kUsage);
         return 2;
     } catch (const wrinkle::app::UsageError& e) {

@@ -66,20 +66,11 @@ Renderer::Renderer(const gpu::Context& context, gpu::ShaderCompiler& compiler)
 
 Renderer::~Renderer() { vkDeviceWaitIdle(context_.device()); }
 
-void Renderer::reloadShaders() {
-    vkDeviceWaitIdle(context_.device());
-    compiler_.clearCache();
-    pipelines_.clear();
-}
-
-VkPipeline Renderer::pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
-                              bool doubleSided) {
-    PipelineKey key{settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples), doubleSided};
-    if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
-
-    const ModeInfo& mode = findMode(settings.mode);
-    const VariantInfo* variant = findVariant(settings.variant, settings.mode);
-    auto defines = shaderDefines(mode, settings.brdf, variant);
+gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
+    const auto& [modeName, brdf, variantName, colorFormat, samples, doubleSided] = key;
+    const ModeInfo& mode = findMode(modeName);
+    const VariantInfo* variant = findVariant(variantName, modeName);
+    auto defines = shaderDefines(mode, Brdf(brdf), variant);
     // Debug views write exact bytes; on a linear target they must not undo an sRGB encode.
     if (colorFormat != VK_FORMAT_R8G8B8A8_SRGB && colorFormat != VK_FORMAT_B8G8R8A8_SRGB)
         defines.emplace_back("LINEAR_TARGET");
@@ -91,11 +82,31 @@ VkPipeline Renderer::pipeline(const DrawSettings& settings, VkFormat colorFormat
     desc.fragmentSpirv = &fragment;
     desc.vertexLayout = meshVertexLayout();
     desc.layout = pipelineLayout_.get();
-    desc.colorFormat = colorFormat;
+    desc.colorFormat = VkFormat(colorFormat);
     desc.depthFormat = gpu::kDepthFormat;
-    desc.samples = samples;
+    desc.samples = VkSampleCountFlagBits(samples);
     desc.cullMode = doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
-    return pipelines_.emplace(key, gpu::createGraphicsPipeline(context_, desc)).first->second.get();
+    return gpu::createGraphicsPipeline(context_, desc);
+}
+
+VkPipeline Renderer::pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
+                              bool doubleSided) {
+    PipelineKey key{settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples), doubleSided};
+    if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
+    return pipelines_.emplace(key, buildPipeline(key)).first->second.get();
+}
+
+std::optional<std::string> Renderer::reloadShaders() {
+    compiler_.clearCache();
+    std::map<PipelineKey, gpu::Handle<VkPipeline>> rebuilt;
+    try {
+        for (const auto& entry : pipelines_) rebuilt.emplace(entry.first, buildPipeline(entry.first));
+    } catch (const Error& e) {
+        return std::string(e.what()); // the pipelines in use stay: drawing goes on with the last good shaders
+    }
+    vkDeviceWaitIdle(context_.device());
+    pipelines_ = std::move(rebuilt);
+    return std::nullopt;
 }
 
 void Renderer::preparePipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples) {

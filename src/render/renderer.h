@@ -2,6 +2,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <tuple>
@@ -60,8 +61,9 @@ class Renderer {
 
     // Builds (and caches) the pipeline now; compile errors surface here with glslang's messages.
     void preparePipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples);
-    // Forgets compiled shaders and pipelines: the next draw recompiles (hot reload).
-    void reloadShaders();
+    // Hot reload: recompiles every pipeline in use from the shader files. On a compile error it returns
+    // glslang's message and keeps the previous pipelines, so drawing goes on.
+    std::optional<std::string> reloadShaders();
     std::size_t pipelineCount() const { return pipelines_.size(); }
 
   private:
@@ -74,6 +76,7 @@ class Renderer {
 
     VkPipeline pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
                         bool doubleSided);
+    gpu::Handle<VkPipeline> buildPipeline(const PipelineKey& key);
     const GpuMesh& gpuMesh(const std::shared_ptr<const Mesh>& mesh);
     UniformSlot& uniformSlot(uint32_t frameSlot, std::size_t objectCount);
 

@@ -1,0 +1,36 @@
+// What the viewer's keys and mouse change: mode, BRDF, variant, debug view, camera, light. Pure state,
+// no window: the key map is printed by F1 and tested without a display.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/viewer_window.h"
+#include "render/renderer.h"
+#include "render/scene.h"
+
+namespace wrinkle::app {
+
+struct ViewerState {
+    render::DrawSettings settings;
+    Camera initialCamera;
+    glm::vec3 initialLight{0.0f};
+    glm::vec3 boundsLo{-1.0f}, boundsHi{1.0f};
+    bool animateLight = false;
+    float lightAngle = 0.0f; // radians the light has turned about the up axis since the start
+    // Requests the loop carries out (they need the GPU or the file system).
+    bool screenshot = false;
+    bool reload = false;
+    bool quit = false;
+};
+
+const char* viewerKeyMap();
+
+// Applies one frame of input to the state and the scene's camera.
+void applyInput(const FrameInput& input, ViewerState& state, render::Scene& scene, float aspect);
+// Advances the light's animation by `dt` seconds (a fixed timestep in scripted runs).
+void advanceLight(ViewerState& state, render::Scene& scene, float dt);
+
+std::string viewerTitle(const std::string& sceneName, const ViewerState& state, double msPerFrame);
+
+} // namespace wrinkle::app

@@ -1,0 +1,52 @@
+// The viewer's GLFW window: created without an OpenGL context (Vulkan draws into it), its surface, and
+// the input of one frame collected by callbacks. Only `wrinkle view` touches GLFW: headless paths never
+// call glfwInit.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+struct GLFWwindow;
+
+namespace wrinkle::app {
+
+struct FrameInput {
+    std::vector<int> keysPressed; // GLFW key codes pressed this frame
+    double dragX = 0, dragY = 0;  // cursor motion with the left button held (pixels)
+    double panX = 0, panY = 0;    // with the right or middle button held
+    double scroll = 0;            // wheel steps
+};
+
+class ViewerWindow {
+  public:
+    ViewerWindow(int width, int height, const std::string& title);
+    ~ViewerWindow();
+    ViewerWindow(const ViewerWindow&) = delete;
+    ViewerWindow& operator=(const ViewerWindow&) = delete;
+
+    // The instance extensions GLFW needs for a surface on this platform.
+    static std::vector<const char*> requiredInstanceExtensions();
+    VkSurfaceKHR createSurface(VkInstance instance) const;
+
+    // Processes window events; returns the input since the last call.
+    FrameInput poll();
+    bool shouldClose() const;
+    void requestClose();
+    VkExtent2D framebufferSize() const;
+    void resize(int width, int height);
+    void setTitle(const std::string& title);
+
+  private:
+    static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
+    static void onScroll(GLFWwindow* window, double dx, double dy);
+    static void onCursor(GLFWwindow* window, double x, double y);
+
+    GLFWwindow* window_ = nullptr;
+    FrameInput pending_;
+    double lastX_ = 0, lastY_ = 0;
+    bool haveCursor_ = false;
+};
+
+} // namespace wrinkle::app

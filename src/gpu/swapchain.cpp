@@ -1,0 +1,265 @@
+#include "gpu/swapchain.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "core/error.h"
+#include "gpu/check.h"
+#include "gpu/render_target.h"
+
+namespace wrinkle::gpu {
+
+namespace {
+Handle<VkSemaphore> makeSemaphore(VkDevice device) {
+    VkSemaphoreCreateInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VkSemaphore semaphore = VK_NULL_HANDLE;
+    WRINKLE_VK(vkCreateSemaphore(device, &info, nullptr, &semaphore));
+    return {semaphore, [device](VkSemaphore s) { vkDestroySemaphore(device, s, nullptr); }};
+}
+
+// sRGB formats first: shading is linear and the swapchain encodes, exactly as the offscreen target does.
+VkSurfaceFormatKHR chooseFormat(const std::vector<VkSurfaceFormatKHR>& formats) {
+    for (VkFormat wanted : {VK_FORMAT_B8G8R8A8_SRGB, VK_FORMAT_R8G8B8A8_SRGB})
+        for (const auto& f : formats)
+            if (f.format == wanted && f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR) return f;
+    throw Error("the window surface offers no 8-bit sRGB format");
+}
+} // namespace
+
+Swapchain::Swapchain(const Context& context, VkSurfaceKHR surface, VkExtent2D extent, VkPresentModeKHR presentMode)
+    : context_(context), surface_(surface), wantedMode_(presentMode) {
+    VkBool32 supported = VK_FALSE;
+    WRINKLE_VK(vkGetPhysicalDeviceSurfaceSupportKHR(context.physicalDevice(), context.queueFamily(), surface,
+                                                    &supported));
+    if (!supported) throw Error(context.deviceName() + " cannot present to this window");
+    VkDevice device = context.device();
+    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    poolInfo.queueFamilyIndex = context.queueFamily();
+    VkCommandPool pool = VK_NULL_HANDLE;
+    WRINKLE_VK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
+    pool_ = Handle<VkCommandPool>(pool, [device](VkCommandPool p) { vkDestroyCommandPool(device, p, nullptr); });
+    for (Frame& frame : frames_) {
+        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        alloc.commandPool = pool;
+        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        alloc.commandBufferCount = 1;
+        WRINKLE_VK(vkAllocateCommandBuffers(device, &alloc, &frame.commands));
+        VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        fenceInfo.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+        VkFence fence = VK_NULL_HANDLE;
+        WRINKLE_VK(vkCreateFence(device, &fenceInfo, nullptr, &fence));
+        frame.done = Handle<VkFence>(fence, [device](VkFence f) { vkDestroyFence(device, f, nullptr); });
+        frame.imageReady = makeSemaphore(device);
+    }
+    create(extent);
+}
+
+Swapchain::~Swapchain() {
+    vkDeviceWaitIdle(context_.device());
+    destroySwapchain();
+    vkDestroySurfaceKHR(context_.instance(), surface_, nullptr);
+}
+
+void Swapchain::destroySwapchain() {
+    views_.clear();
+    renderDone_.clear();
+    if (swapchain_ != VK_NULL_HANDLE) vkDestroySwapchainKHR(context_.device(), swapchain_, nullptr);
+    swapchain_ = VK_NULL_HANDLE;
+}
+
+void Swapchain::create(VkExtent2D wanted) {
+    VkPhysicalDevice gpu = context_.physicalDevice();
+    VkSurfaceCapabilitiesKHR caps{};
+    WRINKLE_VK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(gpu, surface_, &caps));
+    uint32_t count = 0;
+    WRINKLE_VK(vkGetPhysicalDeviceSurfaceFormatsKHR(gpu, surface_, &count, nullptr));
+    std::vector<VkSurfaceFormatKHR> formats(count);
+    WRINKLE_VK(vkGetPhysicalDeviceSurfaceFormatsKHR(gpu, surface_, &count, formats.data()));
+    VkSurfaceFormatKHR format = chooseFormat(formats);
+    WRINKLE_VK(vkGetPhysicalDeviceSurfacePresentModesKHR(gpu, surface_, &count, nullptr));
+    std::vector<VkPresentModeKHR> modes(count);
+    WRINKLE_VK(vkGetPhysicalDeviceSurfacePresentModesKHR(gpu, surface_, &count, modes.data()));
+    presentMode_ = std::find(modes.begin(), modes.end(), wantedMode_) != modes.end() ? wantedMode_
+                                                                                     : VK_PRESENT_MODE_FIFO_KHR;
+    VkExtent2D extent = caps.currentExtent.width != UINT32_MAX ? caps.currentExtent : wanted;
+    extent.width = std::clamp(extent.width, caps.minImageExtent.width, caps.maxImageExtent.width);
+    extent.height = std::clamp(extent.height, caps.minImageExtent.height, caps.maxImageExtent.height);
+    uint32_t imageCount = caps.minImageCount + 1;
+    if (caps.maxImageCount != 0) imageCount = std::min(imageCount, caps.maxImageCount);
+
+    VkSwapchainKHR old = swapchain_;
+    VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
+    info.surface = surface_;
+    info.minImageCount = imageCount;
+    info.imageFormat = format.format;
+    info.imageColorSpace = format.colorSpace;
+    info.imageExtent = extent;
+    info.imageArrayLayers = 1;
+    info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    info.preTransform = caps.currentTransform;
+    info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
+    info.presentMode = presentMode_;
+    info.clipped = VK_TRUE;
+    info.oldSwapchain = old;
+    VkSwapchainKHR created = VK_NULL_HANDLE;
+    WRINKLE_VK(vkCreateSwapchainKHR(context_.device(), &info, nullptr, &created));
+    destroySwapchain(); // the old one, now retired
+    swapchain_ = created;
+    format_ = format.format;
+    extent_ = extent;
+
+    WRINKLE_VK(vkGetSwapchainImagesKHR(context_.device(), swapchain_, &count, nullptr));
+    images_.resize(count);
+    WRINKLE_VK(vkGetSwapchainImagesKHR(context_.device(), swapchain_, &count, images_.data()));
+    VkDevice device = context_.device();
+    for (VkImage image : images_) {
+        VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        viewInfo.image = image;
+        viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        viewInfo.format = format_;
+        viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        VkImageView view = VK_NULL_HANDLE;
+        WRINKLE_VK(vkCreateImageView(device, &viewInfo, nullptr, &view));
+        views_.emplace_back(view, [device](VkImageView v) { vkDestroyImageView(device, v, nullptr); });
+        renderDone_.push_back(makeSemaphore(device));
+    }
+    depth_ = Image(context_, {extent.width, extent.height, 1, kDepthFormat,
+                              VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_SAMPLE_COUNT_1_BIT,
+                              VK_IMAGE_ASPECT_DEPTH_BIT});
+    screenshotBuffer_ = Buffer(context_, VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (old != VK_NULL_HANDLE) ++recreations_;
+}
+
+bool Swapchain::drawFrame(VkExtent2D extent, const float clear[4],
+                          const std::function<void(VkCommandBuffer, uint32_t)>& draw, Image8* screenshot) {
+    if (extent.width == 0 || extent.height == 0) return false; // minimised: nothing to draw into
+    VkDevice device = context_.device();
+    if (extent.width != extent_.width || extent.height != extent_.height) {
+        vkDeviceWaitIdle(device);
+        create(extent);
+        return false;
+    }
+    Frame& frame = frames_[frameIndex_];
+    VkFence fence = frame.done.get();
+    WRINKLE_VK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+    uint32_t imageIndex = 0;
+    VkResult acquired = vkAcquireNextImageKHR(device, swapchain_, UINT64_MAX, frame.imageReady, VK_NULL_HANDLE,
+                                              &imageIndex);
+    if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
+        vkDeviceWaitIdle(device);
+        create(extent);
+        return false;
+    }
+    if (acquired != VK_SUBOPTIMAL_KHR) WRINKLE_VK(acquired);
+    WRINKLE_VK(vkResetFences(device, 1, &fence));
+
+    VkCommandBuffer cmd = frame.commands;
+    WRINKLE_VK(vkResetCommandBuffer(cmd, 0));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    WRINKLE_VK(vkBeginCommandBuffer(cmd, &begin));
+    VkImage image = images_[imageIndex];
+    imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                 {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_2_NONE, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL});
+    imageBarrier(cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                 {VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT,
+                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                  VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL});
+
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = views_[imageIndex];
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    std::memcpy(color.clearValue.color.float32, clear, 4 * sizeof(float));
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = depth_.view();
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, extent_};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(cmd, &rendering);
+    VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, extent_};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    draw(cmd, frameIndex_);
+    vkCmdEndRendering(cmd);
+
+    VkImageLayout last = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    VkPipelineStageFlags2 lastStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    VkAccessFlags2 lastAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+    if (screenshot != nullptr) {
+        imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                     {lastStage, VK_PIPELINE_STAGE_2_COPY_BIT, lastAccess, VK_ACCESS_2_TRANSFER_READ_BIT, last,
+                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {extent_.width, extent_.height, 1};
+        vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, screenshotBuffer_.get(), 1, &region);
+        last = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        lastStage = VK_PIPELINE_STAGE_2_COPY_BIT;
+        lastAccess = VK_ACCESS_2_NONE;
+    }
+    imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                 {lastStage, VK_PIPELINE_STAGE_2_NONE, lastAccess, VK_ACCESS_2_NONE, last,
+                  VK_IMAGE_LAYOUT_PRESENT_SRC_KHR});
+    WRINKLE_VK(vkEndCommandBuffer(cmd));
+
+    VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    wait.semaphore = frame.imageReady;
+    wait.stageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    signal.semaphore = renderDone_[imageIndex];
+    signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cmdInfo.commandBuffer = cmd;
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.waitSemaphoreInfoCount = 1;
+    submit.pWaitSemaphoreInfos = &wait;
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cmdInfo;
+    submit.signalSemaphoreInfoCount = 1;
+    submit.pSignalSemaphoreInfos = &signal;
+    WRINKLE_VK(vkQueueSubmit2(context_.queue(), 1, &submit, fence));
+
+    VkSemaphore renderDone = renderDone_[imageIndex];
+    VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+    present.waitSemaphoreCount = 1;
+    present.pWaitSemaphores = &renderDone;
+    present.swapchainCount = 1;
+    present.pSwapchains = &swapchain_;
+    present.pImageIndices = &imageIndex;
+    VkResult presented = vkQueuePresentKHR(context_.queue(), &present);
+    frameIndex_ = (frameIndex_ + 1) % kFramesInFlight;
+
+    if (screenshot != nullptr) {
+        WRINKLE_VK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+        *screenshot = Image8(int(extent_.width), int(extent_.height), 4);
+        std::memcpy(screenshot->pixels.data(), screenshotBuffer_.map(), screenshot->pixels.size());
+        if (format_ == VK_FORMAT_B8G8R8A8_SRGB) // BGRA swapchains: keep R and B where a PNG expects them
+            for (std::size_t i = 0; i < screenshot->pixels.size(); i += 4)
+                std::swap(screenshot->pixels[i], screenshot->pixels[i + 2]);
+    }
+    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) {
+        vkDeviceWaitIdle(device);
+        create(extent);
+        return screenshot != nullptr;
+    }
+    WRINKLE_VK(presented);
+    return true;
+}
+
+} // namespace wrinkle::gpu

@@ -1,0 +1,69 @@
+// The viewer's target: a swapchain on a window surface, recreated on resize, plus the per-frame
+// synchronisation of two frames in flight (synchronization2), and screenshots through a readback buffer.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "core/image.h"
+#include "gpu/context.h"
+#include "gpu/handle.h"
+#include "gpu/resources.h"
+
+namespace wrinkle::gpu {
+
+constexpr uint32_t kFramesInFlight = 2;
+
+class Swapchain {
+  public:
+    // Takes ownership of `surface`. `presentMode` is a preference; FIFO (always present) is the fallback.
+    Swapchain(const Context& context, VkSurfaceKHR surface, VkExtent2D extent, VkPresentModeKHR presentMode);
+    ~Swapchain();
+    Swapchain(const Swapchain&) = delete;
+    Swapchain& operator=(const Swapchain&) = delete;
+
+    VkFormat format() const { return format_; }
+    VkExtent2D extent() const { return extent_; }
+    VkPresentModeKHR presentMode() const { return presentMode_; }
+
+    // Records `draw` between beginRendering/endRendering of the next image and presents it. Returns false
+    // (and draws nothing) when the window is minimised or the swapchain had to be recreated; `extent` is
+    // the window's current framebuffer size. With `screenshot`, the presented pixels are returned in it
+    // (RGBA order whatever the swapchain's, sRGB-encoded bytes).
+    bool drawFrame(VkExtent2D extent, const float clear[4],
+                   const std::function<void(VkCommandBuffer, uint32_t frameSlot)>& draw,
+                   Image8* screenshot = nullptr);
+    int recreations() const { return recreations_; }
+
+  private:
+    void create(VkExtent2D extent);
+    void destroySwapchain();
+
+    const Context& context_;
+    VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+    VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+    VkFormat format_ = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent_{0, 0};
+    VkPresentModeKHR wantedMode_ = VK_PRESENT_MODE_FIFO_KHR;
+    VkPresentModeKHR presentMode_ = VK_PRESENT_MODE_FIFO_KHR;
+    std::vector<VkImage> images_;
+    std::vector<Handle<VkImageView>> views_;
+    std::vector<Handle<VkSemaphore>> renderDone_; // one per swapchain image
+    Image depth_;
+    Buffer screenshotBuffer_;
+
+    struct Frame {
+        VkCommandBuffer commands = VK_NULL_HANDLE;
+        Handle<VkFence> done;
+        Handle<VkSemaphore> imageReady;
+    };
+    Handle<VkCommandPool> pool_;
+    Frame frames_[kFramesInFlight];
+    uint32_t frameIndex_ = 0;
+    int recreations_ = 0;
+};
+
+} // namespace wrinkle::gpu
