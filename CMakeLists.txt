@@ -32,6 +32,10 @@ target_compile_options(wrinkle_options INTERFACE -Wall -Wextra -Wpedantic -Wshad
                                                  -Wno-sign-conversion -Wnon-virtual-dtor
                                                  # `VkFooInfo info{VK_STRUCTURE_TYPE_FOO}` zero-fills the rest on purpose
                                                  -Wno-missing-field-initializers)
+# GCC 12 at -O3 reports std::string concatenation inside libstdc++ as overlapping memcpy (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(wrinkle_options INTERFACE -Wno-restrict)
+endif()
 if(WRINKLE_WERROR)
   target_compile_options(wrinkle_options INTERFACE -Werror)
 endif()

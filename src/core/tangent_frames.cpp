@@ -34,10 +34,10 @@ bool writeTangent(Vertex& vertex, glm::vec3 sum, float w) {
 // Appends a copy of every vertex that received both handednesses, gives it the w = -1 frame, and points
 // the w = -1 corners at it. Returns the number of copies.
 std::size_t splitMixedVertices(Mesh& mesh, const CornerSums& acc, std::size_t& fallbacks) {
-    const std::size_t originalCount = acc.groups.size();
-    std::vector<std::uint32_t> copyOf(originalCount, 0);
+    const std::size_t originalCount = acc.rightHanded.size();
+    std::vector<std::uint32_t> copyOf(originalCount, 0); // 0: not split (no copy can have index 0)
     for (std::size_t v = 0; v < originalCount; ++v) {
-        if (acc.groups[v] != (kRightHanded | kLeftHanded)) continue;
+        if (acc.rightHanded[v].w == 0.0f || acc.leftHanded[v].w == 0.0f) continue;
         copyOf[v] = std::uint32_t(mesh.vertices.size());
         Vertex copy = mesh.vertices[v];
         fallbacks += writeTangent(copy, acc.leftHanded[v], -1.0f) ? 1 : 0;
@@ -46,11 +46,9 @@ std::size_t splitMixedVertices(Mesh& mesh, const CornerSums& acc, std::size_t& f
     const std::size_t splits = mesh.vertices.size() - originalCount;
     if (splits == 0) return 0;
     for (std::size_t t = 0; t < acc.leftCorners.size(); ++t) {
-        if (acc.leftCorners[t] == 0) continue;
         for (std::size_t k = 0; k < 3; ++k) {
             std::uint32_t& index = mesh.indices[3 * t + k];
-            if ((acc.leftCorners[t] >> k & 1u) != 0 && acc.groups[index] == (kRightHanded | kLeftHanded))
-                index = copyOf[index];
+            if ((acc.leftCorners[t] >> k & 1u) != 0 && copyOf[index] != 0) index = copyOf[index];
         }
     }
     return splits;
@@ -77,16 +75,17 @@ TangentFrameStats buildTangentFrames(Mesh& mesh, const TangentFrameOptions& opti
     if (mesh.hasUvs) {
         acc = accumulateCorners(mesh, options.uvOrigin == UvOrigin::BottomLeft);
     } else { // no uvs: nothing defines a tangent, every vertex gets the fallback
-        acc.rightHanded.assign(mesh.vertices.size(), glm::vec3(0.0f));
-        acc.groups.assign(mesh.vertices.size(), 0);
+        acc.rightHanded.assign(mesh.vertices.size(), CornerSum(0.0f));
+        acc.degenerateTriangles = mesh.triangleCount();
     }
-    stats.degenerateTriangles = mesh.hasUvs ? acc.degenerateTriangles : mesh.triangleCount();
+    stats.degenerateTriangles = acc.degenerateTriangles;
 
     const std::size_t originalCount = mesh.vertices.size();
-    if (!acc.leftHanded.empty()) stats.splitVertices = splitMixedVertices(mesh, acc, stats.fallbackVertices);
+    const bool anyLeftHanded = !acc.leftHanded.empty();
+    if (anyLeftHanded) stats.splitVertices = splitMixedVertices(mesh, acc, stats.fallbackVertices);
     for (std::size_t v = 0; v < originalCount; ++v) {
-        std::uint8_t groups = acc.groups[v];
-        bool onlyLeft = groups == kLeftHanded;
+        // A split vertex keeps its w = +1 corners; only a vertex with no w = +1 corner gets the w = -1 frame.
+        bool onlyLeft = anyLeftHanded && acc.rightHanded[v].w == 0.0f && acc.leftHanded[v].w > 0.0f;
         glm::vec3 sum = onlyLeft ? acc.leftHanded[v] : acc.rightHanded[v];
         stats.fallbackVertices += writeTangent(mesh.vertices[v], sum, onlyLeft ? -1.0f : 1.0f) ? 1 : 0;
     }

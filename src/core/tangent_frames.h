@@ -31,14 +31,16 @@ struct TangentFrameStats {
 
 // Writes vertex.tangent = vec4(T, w) for every vertex and sets mesh.hasTangents:
 //  - per triangle, T = dP/du and B = dP/dv by the closed-form UVW^-1 x TriM solve (tangent_space.h);
-//  - per corner, handedness w = sign(dot(cross(N, T), bitangent)) with the bitangent of options.uvOrigin;
+//  - per corner, handedness w = sign(dot(cross(N, T), bitangent)) with that corner's normal and the
+//    bitangent of options.uvOrigin (-dP/dv for glTF uv);
 //  - per vertex and handedness, the sum of the triangles' unit T weighted by the corner angle (as
-//    MikkTSpace does), then Gram-Schmidt against N;
+//    MikkTSpace does), then Gram-Schmidt against N. B is not summed: all corners of one sum agree on w
+//    by construction, so a summed B would only give back that sign;
 //  - a vertex whose corners disagree in handedness (mirrored uvs) is split: the w = -1 corners move to an
 //    appended copy of the vertex and their indices are rewritten, so opposite frames are never averaged.
 // Throws Error when the index count is not a multiple of 3 or an index is out of range (mesh unchanged).
-// A mesh without uvs (hasUvs false) gets fallback tangents everywhere. Normals are assumed unit-ish; they
-// are normalised for the computation, not rewritten.
+// A mesh without uvs (hasUvs false) gets fallback tangents everywhere. Normals need not be unit length;
+// they are not rewritten.
 TangentFrameStats buildTangentFrames(Mesh& mesh, const TangentFrameOptions& options = {});
 
 // Some unit vector perpendicular to unit n (Duff et al. 2017, "Building an Orthonormal Basis, Revisited").

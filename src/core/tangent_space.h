@@ -45,25 +45,33 @@ struct TriangleDerivatives {
 
 // Inline: the tangent builder calls it once per triangle. Meaningless (Inf/NaN) when uvDeterminant is ~0;
 // isDegenerateUv() tells that case.
+// The numerators of the closed form, with e = position edges and d = uv edges from corner 0: dP/du * det
+// and dP/dv * det. Enough for a direction (times sign(det)) without the division.
+inline glm::vec3 dPduTimesDeterminant(glm::vec3 e1, glm::vec3 e2, glm::vec2 d1, glm::vec2 d2) {
+    return d2.y * e1 - d1.y * e2;
+}
+inline glm::vec3 dPdvTimesDeterminant(glm::vec3 e1, glm::vec3 e2, glm::vec2 d1, glm::vec2 d2) {
+    return d1.x * e2 - d2.x * e1;
+}
+inline float uvDeterminant(glm::vec2 d1, glm::vec2 d2) { return d1.x * d2.y - d2.x * d1.y; }
+
 inline TriangleDerivatives triangleDerivatives(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec2 uv0,
                                                glm::vec2 uv1, glm::vec2 uv2) {
-    glm::vec3 e1 = p1 - p0;
-    glm::vec3 e2 = p2 - p0;
-    glm::vec2 d1 = uv1 - uv0;
-    glm::vec2 d2 = uv2 - uv0;
-    float det = d1.x * d2.y - d2.x * d1.y;
+    glm::vec3 e1 = p1 - p0, e2 = p2 - p0;
+    glm::vec2 d1 = uv1 - uv0, d2 = uv2 - uv0;
+    float det = uvDeterminant(d1, d2);
     float inverse = 1.0f / det;
-    return {(d2.y * e1 - d1.y * e2) * inverse, (d1.x * e2 - d2.x * e1) * inverse, det};
+    return {dPduTimesDeterminant(e1, e2, d1, d2) * inverse, dPdvTimesDeterminant(e1, e2, d1, d2) * inverse, det};
 }
 
 // True when the uv triangle is (numerically) collinear: |det| is within float rounding of the products it
 // is the difference of, so T and B would be noise or Inf. NaN uvs count as degenerate.
+// The test on the two products of det = a - b, for callers that have them already.
+inline bool isDeterminantNoise(float a, float b) { return !(glm::abs(a - b) > 1e-6f * (glm::abs(a) + glm::abs(b))); }
+
 inline bool isDegenerateUv(glm::vec2 uv0, glm::vec2 uv1, glm::vec2 uv2) {
-    glm::vec2 d1 = uv1 - uv0;
-    glm::vec2 d2 = uv2 - uv0;
-    float a = d1.x * d2.y;
-    float b = d2.x * d1.y;
-    return !(glm::abs(a - b) > 1e-6f * (glm::abs(a) + glm::abs(b)));
+    glm::vec2 d1 = uv1 - uv0, d2 = uv2 - uv0;
+    return isDeterminantNoise(d1.x * d2.y, d2.x * d1.y);
 }
 
 } // namespace wrinkle

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ struct GoldenCase {
     std::string twin; // a variant name, "mode=NAME", or "" for none
     std::vector<std::string> renderArgs;
 };
+
+// gtest prints a parameter with this (instead of its bytes) in test names and failure messages.
+inline void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
 
 std::filesystem::path goldenDir();
 std::vector<GoldenCase> loadGoldenCases();

@@ -115,8 +115,8 @@ TEST_P(Golden, MatchesItsGoldenAndItsTwinDoesNot) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, Golden, ::testing::ValuesIn(loadGoldenCases()),
-                         [](const ::testing::TestParamInfo<GoldenCase>& info) {
-                             std::string name = info.param.name;
+                         [](const ::testing::TestParamInfo<GoldenCase>& caseInfo) {
+                             std::string name = caseInfo.param.name;
                              for (char& ch : name)
                                  if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                              return name;

@@ -40,21 +40,11 @@ std::string errorOf(const std::function<void()>& call) {
     return "no error";
 }
 
-void writeBytes(const fs::path& path, const std::string& bytes) {
-    std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-}
 
-std::string readBytes(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
 
-std::vector<std::string> filesIn(const fs::path& dir) {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
+using test::filesIn;
+using test::readBytes;
+using test::writeBytes;
 
 // A PNG with a correct IHDR claiming the given size, then a token IDAT and IEND: enough for a reader to
 // parse the header. A reader that trusted it and allocated first would ask for width × height × 4 bytes.

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace wrinkle::test {
 
@@ -17,5 +18,10 @@ std::filesystem::path outputDir(const std::string& testName);
 
 // Runs a shell command, returns its exit code; stdout+stderr captured into `output` when given.
 int runCommand(const std::string& command, std::string* output = nullptr);
+
+// Whole files as bytes, and a folder's file names sorted: for tests that check what was (not) written.
+std::string readBytes(const std::filesystem::path& path);
+void writeBytes(const std::filesystem::path& path, const std::string& bytes);
+std::vector<std::string> filesIn(const std::filesystem::path& dir);
 
 } // namespace wrinkle::test

@@ -1,0 +1,28 @@
+// The triangle pass of buildTangentFrames (tangent_frames.h): every triangle's unit dP/du, weighted by the
+// corner angle, added to each corner's vertex in the sum of that corner's handedness. Internal to core.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh.h"
+
+namespace wrinkle {
+
+// Per vertex and handedness: xyz, the angle-weighted sum of the unit T of its corners; w, how many corners
+// (so a vertex "received" a handedness iff w > 0, whatever the sum came to). 16 bytes, one SIMD add.
+using CornerSum = glm::vec4;
+
+struct CornerSums {
+    std::vector<CornerSum> rightHanded;    // per vertex, w = +1 corners
+    std::vector<CornerSum> leftHanded;     // per vertex, w = -1 corners; empty until the first one
+    std::vector<std::uint8_t> leftCorners; // per triangle: bit k set when corner k has w = -1
+    std::size_t degenerateTriangles = 0;
+};
+
+// Handedness per corner: w = sign(dot(cross(N, T), bitangent)), bitangent = -dP/dv, or +dP/dv when
+// vGrowsUp. Reads the mesh only; throws Error on an index out of range.
+CornerSums accumulateCorners(const Mesh& mesh, bool vGrowsUp);
+
+} // namespace wrinkle

@@ -1,0 +1,49 @@
+// Internal to src/io: the pieces loadGltf() assembles (glTF 2.0 §3.7.2 primitives, §3.9 materials), each
+// turning tinygltf's structures into core types with every index and value checked.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/gltf_document.h"
+
+namespace wrinkle::io::gltf {
+
+// The TEXCOORD_n a material's textures read: the normal texture's (it is what the tangents are built
+// from), else the base colour's, else 0. A material whose textures disagree gets a warning.
+int materialUvSet(const tinygltf::Model& model, int material, std::vector<std::string>& warnings);
+
+// One primitive as a triangle-list Mesh: strips and fans converted, points and lines refused, normals
+// made when absent (options.missingNormals), tangents supplied or built (options.regenerateTangents).
+GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& model, int mesh, int primitive,
+                               int uvSet, const GltfLoadOptions& options, std::vector<std::string>& warnings);
+
+// The same triangles with the opposite winding: what a node with det(M) < 0 draws (glTF §3.7.3 says a
+// mirroring transform reverses the winding, which back-face culling must see).
+Mesh reversedWinding(const Mesh& mesh);
+
+// Decodes each image once, on first use, within the total-pixel limit.
+class ImageCache {
+  public:
+    ImageCache(const Source& source, const tinygltf::Model& model) : source_(source), model_(model) {}
+    std::shared_ptr<const Image8> get(int image);
+
+  private:
+    const Source& source_;
+    const tinygltf::Model& model_;
+    std::map<int, std::shared_ptr<const Image8>> images_;
+    long long pixels_ = 0;
+};
+
+// One entry per glTF material; only those in `drawn` are checked and converted (the rest keep defaults),
+// their textures decoded through `images` when options.decodeTextures.
+std::vector<GltfMaterial> convertMaterials(const Source& source, const tinygltf::Model& model,
+                                           const std::vector<bool>& drawn, const GltfLoadOptions& options,
+                                           ImageCache& images, std::vector<std::string>& warnings);
+
+// Throws unless every value is finite: node transforms, factors and camera parameters.
+void requireFinite(const Source& source, const std::vector<double>& values, const std::string& what);
+
+} // namespace wrinkle::io::gltf

@@ -1,0 +1,262 @@
+// Reading a .gltf/.glb file into a tinygltf::Model without trusting it (glTF 2.0 §4.4 GLB, §3.6 buffers,
+// §3.8 images). tinygltf parses the JSON; what it would index without checking (an image's buffer view)
+// is checked first here, files are read through callbacks that refuse anything but regular files of
+// bounded size, and images are kept encoded until a drawn texture needs their pixels.
+#include "io/gltf_document.h"
+
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <set>
+#include <system_error>
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+
+namespace wrinkle::io::gltf {
+
+namespace fs = std::filesystem;
+
+void Source::fail(const std::string& reason) const { throw Error(path.string() + ": " + reason); }
+
+namespace {
+
+std::string oneLine(std::string text) {
+    for (char& c : text)
+        if (c == '\n' || c == '\r') c = ' ';
+    while (!text.empty() && (text.back() == ' ' || text.back() == '.')) text.pop_back();
+    return text;
+}
+
+// Regular files only (no /dev/zero, no fifo that never ends), at most `limit` bytes.
+bool readBoundedFile(const fs::path& path, std::uintmax_t limit, std::vector<unsigned char>& out,
+                     std::string& error) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+        error = fs::exists(path, ec) ? "not a regular file" : "no such file";
+        return false;
+    }
+    std::uintmax_t size = fs::file_size(path, ec);
+    if (ec) {
+        error = ec.message();
+        return false;
+    }
+    if (size > limit) {
+        error = std::to_string(size) + " bytes, more than the " + std::to_string(limit) + " wrinkle reads";
+        return false;
+    }
+    std::ifstream in(path, std::ios::binary);
+    out.resize(std::size_t(size));
+    if (!in || (size > 0 && !in.read(reinterpret_cast<char*>(out.data()), std::streamsize(size)))) {
+        error = "cannot read it";
+        return false;
+    }
+    return true;
+}
+
+// tinygltf's file-system callbacks. tinygltf looks a relative uri up in the file's folder and then in
+// the current directory: only the first is allowed (a model must not pick up files from wherever it is
+// opened).
+struct FileSystemContext {
+    std::string folder; // absolute, ends without '/'
+    std::uintmax_t limit = 0;
+};
+
+bool fileExists(const std::string& candidate, void* user) {
+    const auto* context = static_cast<const FileSystemContext*>(user);
+    if (candidate.compare(0, context->folder.size() + 1, context->folder + "/") != 0) return false;
+    std::error_code ec;
+    return fs::is_regular_file(candidate, ec);
+}
+
+std::string expandFilePath(const std::string& path, void*) { return path; } // no ~ or $VAR expansion
+
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    std::string error;
+    if (readBoundedFile(path, static_cast<const FileSystemContext*>(user)->limit, *out, error)) return true;
+    if (err) *err += error;
+    return false;
+}
+
+bool refuseWrite(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    if (err) *err += "wrinkle never writes files while reading a model";
+    return false;
+}
+
+// The image hook: keep the encoded bytes (decodeImage() reads them). It checks that a buffer view's
+// bytes lie inside their buffer, which tinygltf does not (the pre-flight check already did; this guards
+// the hook on its own).
+struct ImageHookContext {
+    const tinygltf::Model* model = nullptr;
+};
+
+bool keepEncodedImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                      const unsigned char* bytes, int size, void* user) {
+    const tinygltf::Model& model = *static_cast<const ImageHookContext*>(user)->model;
+    if (image->bufferView >= 0) {
+        const auto& view = model.bufferViews.at(std::size_t(image->bufferView));
+        const auto& buffer = model.buffers.at(std::size_t(view.buffer));
+        if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset) {
+            if (err) *err += "image " + std::to_string(index) + ": its buffer view lies outside its buffer";
+            return false;
+        }
+    }
+    image->image.assign(bytes, bytes + (size > 0 ? size : 0));
+    image->width = image->height = image->component = 0;
+    image->bits = 0; // encoded, not pixels
+    return true;
+}
+
+using Json = nlohmann::json;
+
+std::uint64_t unsignedField(const Json& object, const char* key, std::uint64_t fallback, bool& ok) {
+    auto it = object.find(key);
+    if (it == object.end()) return fallback;
+    if (!it->is_number_unsigned()) {
+        ok = false;
+        return 0;
+    }
+    return it->get<std::uint64_t>();
+}
+
+// What tinygltf follows without checking: image -> buffer view -> buffer, and the view's byte range.
+void preflight(const Source& source, const Json& root) {
+    if (!root.is_object()) return; // tinygltf says what is wrong
+    auto section = [&](const char* key) -> const Json* {
+        auto it = root.find(key);
+        return it != root.end() && it->is_array() ? &*it : nullptr;
+    };
+    const Json* images = section("images");
+    if (!images) return;
+    const Json* views = section("bufferViews");
+    const Json* buffers = section("buffers");
+    for (std::size_t i = 0; i < images->size(); ++i) {
+        const Json& image = (*images)[i];
+        if (!image.is_object() || !image.contains("bufferView")) continue;
+        bool ok = true;
+        std::uint64_t v = unsignedField(image, "bufferView", 0, ok);
+        std::string what = "image " + std::to_string(i) + ": ";
+        if (!ok || !views || v >= views->size()) source.fail(what + "buffer view does not exist");
+        const Json& view = (*views)[std::size_t(v)];
+        if (!view.is_object()) source.fail(what + "buffer view " + std::to_string(v) + " is not an object");
+        std::uint64_t b = unsignedField(view, "buffer", ~0ull, ok);
+        std::uint64_t offset = unsignedField(view, "byteOffset", 0, ok);
+        std::uint64_t length = unsignedField(view, "byteLength", 0, ok);
+        if (!ok || !buffers || b >= buffers->size() || !(*buffers)[std::size_t(b)].is_object())
+            source.fail(what + "buffer view " + std::to_string(v) + " names no valid buffer");
+        std::uint64_t bufferLength = unsignedField((*buffers)[std::size_t(b)], "byteLength", 0, ok);
+        if (!ok || offset > bufferLength || length > bufferLength - offset)
+            source.fail(what + "buffer view " + std::to_string(v) + " reaches past the end of buffer " +
+                        std::to_string(b));
+    }
+}
+
+// The JSON chunk of a GLB, when its header is sound enough to find it (otherwise tinygltf reports).
+bool glbJson(const std::vector<unsigned char>& bytes, std::string& json) {
+    if (bytes.size() < 20) return false;
+    std::uint32_t length = 0, format = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    std::memcpy(&format, bytes.data() + 16, 4);
+    if (format != 0x4E4F534Au || std::uint64_t(length) + 20 > bytes.size()) return false;
+    json.assign(reinterpret_cast<const char*>(bytes.data() + 20), length);
+    return true;
+}
+
+void checkVersionAndExtensions(const Source& source, const tinygltf::Model& model) {
+    const std::string& version = model.asset.version;
+    if (version.empty() || version[0] != '2' || (version.size() > 1 && version[1] != '.'))
+        source.fail("asset.version is '" + version + "': only glTF 2.x files are read");
+    const std::string& minVersion = model.asset.minVersion;
+    if (!minVersion.empty() && minVersion != "2.0")
+        source.fail("asset.minVersion is '" + minVersion + "': wrinkle reads glTF 2.0");
+    static const std::set<std::string> supported = {"KHR_mesh_quantization"};
+    for (const auto& extension : model.extensionsRequired)
+        if (!supported.count(extension))
+            source.fail("requires the extension " + extension + ", which wrinkle does not support");
+}
+
+} // namespace
+
+tinygltf::Model readDocument(const Source& source, std::vector<std::string>& warnings) {
+    std::vector<unsigned char> bytes;
+    std::string error;
+    if (!readBoundedFile(source.path, source.limits.maxFileBytes, bytes, error)) source.fail(error);
+    if (bytes.empty()) source.fail("the file is empty");
+    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    if (bytes.size() >= 0xFFFFFFF0u) source.fail("the file is larger than 4 GiB");
+
+    std::string json;
+    if (!binary) json.assign(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    if (!binary || glbJson(bytes, json)) {
+        Json root = Json::parse(json, nullptr, /*allow_exceptions=*/false);
+        if (!root.is_discarded()) preflight(source, root);
+    }
+
+    fs::path folder = fs::absolute(source.path).lexically_normal().parent_path();
+    FileSystemContext files{folder.string(), source.limits.maxFileBytes};
+    while (files.folder.size() > 1 && files.folder.back() == '/') files.folder.pop_back();
+    tinygltf::FsCallbacks callbacks{&fileExists, &expandFilePath, &readWholeFile, &refuseWrite, &files};
+
+    tinygltf::Model model;
+    ImageHookContext hook{&model};
+    tinygltf::TinyGLTF reader;
+    reader.SetFsCallbacks(callbacks);
+    reader.SetImageLoader(&keepEncodedImage, &hook);
+    std::string err, warn;
+    bool ok = false;
+    try {
+        ok = binary ? reader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()),
+                                                  files.folder)
+                    : reader.LoadASCIIFromString(&model, &err, &warn, json.c_str(), unsigned(json.size()),
+                                                 files.folder);
+    } catch (const std::exception& e) {
+        source.fail("malformed glTF: " + oneLine(e.what()));
+    }
+    if (!ok) source.fail(err.empty() ? "tinygltf cannot read it" : oneLine(err));
+    if (!warn.empty()) warnings.push_back(oneLine(warn));
+    checkVersionAndExtensions(source, model);
+    return model;
+}
+
+Image8 decodeImage(const Source& source, const tinygltf::Model& model, int imageIndex) {
+    std::string what = "image " + std::to_string(imageIndex);
+    if (imageIndex < 0 || std::size_t(imageIndex) >= model.images.size()) source.fail(what + " does not exist");
+    const tinygltf::Image& image = model.images[std::size_t(imageIndex)];
+    const std::vector<unsigned char>& bytes = image.image;
+    if (!image.uri.empty()) what += " (" + image.uri + ")";
+    if (bytes.empty()) source.fail(what + ": no data (file missing or unreadable)");
+    // glTF core allows PNG and JPEG; telling them apart by content also catches a wrong mimeType.
+    const bool png = bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0;
+    const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
+    if (!png && !jpeg) source.fail(what + ": neither PNG nor JPEG data");
+
+    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
+    auto in = OIIO::ImageInput::open(png ? "memory.png" : "memory.jpg", nullptr, &memory);
+    if (!in) source.fail(what + ": cannot decode: " + oneLine(OIIO::geterror()));
+    const OIIO::ImageSpec& spec = in->spec();
+    const ImageLimits& limits = source.limits.image;
+    if (spec.width < 1 || spec.height < 1 || spec.width > limits.maxSide || spec.height > limits.maxSide ||
+        (long long)spec.width * spec.height > limits.maxPixels || spec.nchannels < 1 || spec.nchannels > 4)
+        source.fail(what + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + "x" +
+                    std::to_string(spec.nchannels) + " is beyond the texture limits (" +
+                    std::to_string(limits.maxSide) + " per side, " + std::to_string(limits.maxPixels) +
+                    " pixels, 1-4 channels)");
+    Image8 decoded(spec.width, spec.height, spec.nchannels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, decoded.pixels.data()))
+        source.fail(what + ": cannot decode its pixels: " + oneLine(in->geterror()));
+    if (decoded.channels == 4) return decoded;
+    Image8 rgba(decoded.width, decoded.height, 4, 255);
+    const bool gray = decoded.channels < 3;
+    for (std::size_t p = 0, n = std::size_t(decoded.width) * std::size_t(decoded.height); p < n; ++p) {
+        const std::uint8_t* from = &decoded.pixels[p * std::size_t(decoded.channels)];
+        std::uint8_t* to = &rgba.pixels[p * 4];
+        for (int c = 0; c < 3; ++c) to[c] = from[gray ? 0 : c];
+        if (decoded.channels == 2) to[3] = from[1];
+    }
+    return rgba;
+}
+
+} // namespace wrinkle::io::gltf

@@ -1,0 +1,112 @@
+// glTF 2.0 scenes (Khronos glTF 2.0 specification, §3.5 meshes, §3.7 nodes, §3.9 materials, §3.10 cameras)
+// read through tinygltf into core types: one Mesh per primitive, one model matrix per draw (the lecture's
+// per-model matrix), materials and decoded textures, cameras. Everything that cannot be drawn is refused
+// with one wrinkle::Error line naming the file and the reason; everything that can be drawn but not as the
+// file asks is drawn and said in `warnings`.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/image.h"
+#include "core/mesh.h"
+#include "io/image_io.h"
+
+namespace wrinkle::io {
+
+// Sizes a hostile file cannot push us past: checked before anything of that size is allocated.
+struct GltfLimits {
+    std::uintmax_t maxFileBytes = 1ull << 30;          // the .gltf/.glb and every external buffer/image
+    std::size_t maxAccessorElements = 1u << 24;        // one accessor's count (vertices, indices, ...)
+    std::size_t maxTotalVertices = 1u << 26;           // over all drawn primitives, after conversion
+    std::size_t maxTotalIndices = 3u << 26;            // over all drawn primitives, after conversion
+    std::size_t maxDraws = 1u << 16;                   // primitive instances placed by the node tree
+    int maxNodeDepth = 256;                            // deeper hierarchies are refused (and loops)
+    ImageLimits image{16384, 64LL * 1024 * 1024, 4};   // per decoded texture
+    long long maxTotalTexturePixels = 256LL * 1024 * 1024;
+};
+
+enum class MissingNormals {
+    Flat,   // the glTF spec's rule (§3.7.2.1): flat normals; vertices are unwelded per triangle
+    Smooth, // angle-weighted average of the faces around each vertex
+};
+
+struct GltfLoadOptions {
+    // true: every primitive's TANGENT is rebuilt by buildTangentFrames (the file's are ignored).
+    bool regenerateTangents = false;
+    MissingNormals missingNormals = MissingNormals::Flat;
+    // false: textures are not decoded (GltfTexture::image stays empty); for tools that need geometry only.
+    bool decodeTextures = true;
+    GltfLimits limits;
+};
+
+// How a primitive got its tangent frames.
+enum class TangentSource { Supplied, Generated, None /* no uvs: arbitrary frames */ };
+
+struct GltfPrimitive {
+    std::shared_ptr<const Mesh> mesh;        // TRIANGLES, counter-clockwise front faces
+    std::shared_ptr<const Mesh> mirrorMesh;  // the same with reversed winding, made for mirroring nodes
+    int material = -1;                       // index into GltfScene::materials, -1: the default material
+    int meshIndex = 0;                       // glTF mesh and primitive it came from
+    int primitiveIndex = 0;
+    TangentSource tangents = TangentSource::None;
+    std::size_t splitVertices = 0;           // vertices buildTangentFrames appended (mirrored uvs); 0 if supplied
+    int uvSet = 0;                           // which TEXCOORD_n became Vertex::uv
+};
+
+struct GltfTexture {
+    std::shared_ptr<const Image8> image; // RGBA8 as stored (sRGB or data: the material slot decides)
+    int texCoord = 0;                    // TEXCOORD_n the file asks for
+    bool clampToEdge = false;            // sampler wrapS and wrapT both CLAMP_TO_EDGE
+};
+
+struct GltfMaterial {
+    std::string name;
+    glm::vec4 baseColorFactor{1.0f}; // linear RGBA
+    float metallic = 1.0f;           // factor x (the mean of the metallicRoughnessTexture's B, when present)
+    float roughness = 1.0f;          // factor x (the mean of its G, when present)
+    GltfTexture baseColor;           // sRGB
+    GltfTexture normal;              // data, green = +Y
+    float normalScale = 1.0f;
+    int occlusionImage = -1;         // glTF image index (not decoded: the renderer has no occlusion slot)
+    float occlusionStrength = 1.0f;
+    bool doubleSided = false;
+    enum class Alpha { Opaque, Mask, Blend } alphaMode = Alpha::Opaque;
+    float alphaCutoff = 0.5f;
+};
+
+struct GltfCamera {
+    std::string name;
+    glm::vec3 eye{0.0f}, target{0.0f, 0.0f, -1.0f}, up{0.0f, 1.0f, 0.0f}; // world space
+    float yFovDegrees = 45.0f;
+    float nearZ = 0.01f;
+    float farZ = 0.0f; // 0: infinite in the file
+    bool orthographic = false;
+    std::string problem; // non-empty: why this camera cannot be used (orthographic, bad parameters, ...)
+};
+
+struct GltfDraw {
+    int primitive = 0;     // index into GltfScene::primitives
+    glm::mat4 model{1.0f}; // model -> world, the product of the node path
+    bool mirrored = false; // det(model) < 0: draw GltfPrimitive::mirrorMesh
+};
+
+struct GltfScene {
+    std::filesystem::path path;
+    std::vector<GltfPrimitive> primitives;
+    std::vector<GltfMaterial> materials;
+    std::vector<GltfDraw> draws;
+    std::vector<GltfCamera> cameras; // camera nodes of the scene, in node-tree order
+    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; // world space, over all draws (zero when there are none)
+    std::vector<std::string> warnings;          // one line each, without the file name
+};
+
+// Throws wrinkle::Error("<path>: <reason>") on any file it cannot draw.
+GltfScene loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options = {});
+
+} // namespace wrinkle::io

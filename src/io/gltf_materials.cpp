@@ -1,0 +1,160 @@
+// Materials, textures and samplers (glTF 2.0 §3.9 metallic-roughness materials, §3.8 textures): factors,
+// base colour (sRGB) and normal (data) textures decoded through OpenImageIO, the metallic-roughness
+// texture folded into the factors, samplers reduced to the renderer's repeat / clamp-to-edge choice.
+#include <cmath>
+
+#include "io/gltf_convert.h"
+
+namespace wrinkle::io::gltf {
+
+void requireFinite(const Source& source, const std::vector<double>& values, const std::string& what) {
+    for (double v : values)
+        if (!std::isfinite(v)) source.fail(what + " holds NaN or infinity");
+}
+
+std::shared_ptr<const Image8> ImageCache::get(int image) {
+    auto it = images_.find(image);
+    if (it != images_.end()) return it->second;
+    auto decoded = std::make_shared<const Image8>(decodeImage(source_, model_, image));
+    pixels_ += (long long)decoded->width * decoded->height;
+    if (pixels_ > source_.limits.maxTotalTexturePixels)
+        source_.fail("the textures drawn hold more than " + std::to_string(source_.limits.maxTotalTexturePixels) +
+                     " pixels together");
+    images_.emplace(image, decoded);
+    return decoded;
+}
+
+namespace {
+
+// The glTF image a texture reads and the sampler it reads it with, both checked.
+struct TextureRef {
+    int image = -1;
+    const tinygltf::Sampler* sampler = nullptr; // nullptr: the default sampler (repeat)
+};
+
+TextureRef textureRef(const Source& source, const tinygltf::Model& model, int texture, const std::string& what) {
+    if (texture < 0 || std::size_t(texture) >= model.textures.size())
+        source.fail(what + ": texture " + std::to_string(texture) + " does not exist");
+    const tinygltf::Texture& t = model.textures[std::size_t(texture)];
+    if (t.source < 0 || std::size_t(t.source) >= model.images.size())
+        source.fail(what + ": texture " + std::to_string(texture) + " has no image wrinkle can read (source " +
+                    std::to_string(t.source) + ")");
+    TextureRef ref{t.source, nullptr};
+    if (t.sampler >= 0) {
+        if (std::size_t(t.sampler) >= model.samplers.size())
+            source.fail(what + ": texture " + std::to_string(texture) + " names sampler " +
+                        std::to_string(t.sampler) + ", which does not exist");
+        ref.sampler = &model.samplers[std::size_t(t.sampler)];
+    }
+    return ref;
+}
+
+GltfTexture loadTexture(const Source& source, const tinygltf::Model& model, int texture, int texCoord,
+                        const tinygltf::ExtensionMap& extensions, bool decode, ImageCache& images,
+                        const std::string& what, std::vector<std::string>& warnings) {
+    GltfTexture out;
+    out.texCoord = texCoord;
+    if (texture < 0) return out;
+    TextureRef ref = textureRef(source, model, texture, what);
+    if (ref.sampler) {
+        const int s = ref.sampler->wrapS, t = ref.sampler->wrapT;
+        out.clampToEdge = s == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE && t == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+        if (!out.clampToEdge && (s != TINYGLTF_TEXTURE_WRAP_REPEAT || t != TINYGLTF_TEXTURE_WRAP_REPEAT))
+            warnings.push_back(what + ": sampler wrap " + std::to_string(s) + "/" + std::to_string(t) +
+                               " is drawn as REPEAT (the renderer repeats or clamps both axes alike)");
+    }
+    if (extensions.count("KHR_texture_transform"))
+        warnings.push_back(what + ": KHR_texture_transform is ignored");
+    if (decode) out.image = images.get(ref.image);
+    return out;
+}
+
+float channelMean(const Image8& image, int channel) {
+    double sum = 0.0;
+    for (std::size_t i = std::size_t(channel); i < image.pixels.size(); i += 4) sum += image.pixels[i];
+    return float(sum / (double(image.width) * double(image.height) * 255.0));
+}
+
+float clamped(double v, float lo, float hi) { return float(std::fmin(std::fmax(v, double(lo)), double(hi))); }
+
+GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model, int index, bool decode,
+                             ImageCache& images, std::vector<std::string>& warnings) {
+    const tinygltf::Material& m = model.materials[std::size_t(index)];
+    const std::string what = "material " + std::to_string(index);
+    const auto& pbr = m.pbrMetallicRoughness;
+    requireFinite(source, pbr.baseColorFactor, what + " baseColorFactor");
+    requireFinite(source, {pbr.metallicFactor, pbr.roughnessFactor, m.normalTexture.scale, m.alphaCutoff,
+                           m.occlusionTexture.strength},
+                  what + " factors");
+    requireFinite(source, m.emissiveFactor, what + " emissiveFactor");
+    if (pbr.baseColorFactor.size() != 4) source.fail(what + ": baseColorFactor must have 4 values");
+
+    GltfMaterial out;
+    out.name = m.name;
+    for (int c = 0; c < 4; ++c) out.baseColorFactor[c] = clamped(pbr.baseColorFactor[std::size_t(c)], 0.0f, 1.0f);
+    out.metallic = clamped(pbr.metallicFactor, 0.0f, 1.0f);
+    out.roughness = clamped(pbr.roughnessFactor, 0.0f, 1.0f);
+    out.baseColor = loadTexture(source, model, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                                pbr.baseColorTexture.extensions, decode, images, what + " baseColorTexture",
+                                warnings);
+    out.normal = loadTexture(source, model, m.normalTexture.index, m.normalTexture.texCoord,
+                             m.normalTexture.extensions, decode, images, what + " normalTexture", warnings);
+    out.normalScale = float(m.normalTexture.scale);
+    if (pbr.metallicRoughnessTexture.index >= 0 && decode) {
+        // The renderer has one metallic and one roughness per object: the texture's means stand in for it.
+        TextureRef ref = textureRef(source, model, pbr.metallicRoughnessTexture.index,
+                                    what + " metallicRoughnessTexture");
+        std::shared_ptr<const Image8> mr = images.get(ref.image);
+        out.roughness *= channelMean(*mr, 1);
+        out.metallic *= channelMean(*mr, 2);
+        warnings.push_back(what + ": metallicRoughnessTexture averaged to metallic " + std::to_string(out.metallic) +
+                           ", roughness " + std::to_string(out.roughness) + " (no per-texel metallic/roughness)");
+    }
+    if (m.occlusionTexture.index >= 0) {
+        out.occlusionImage = textureRef(source, model, m.occlusionTexture.index, what + " occlusionTexture").image;
+        out.occlusionStrength = clamped(m.occlusionTexture.strength, 0.0f, 1.0f);
+    }
+    for (double e : m.emissiveFactor)
+        if (e > 0.0) {
+            warnings.push_back(what + ": emission is not drawn");
+            break;
+        }
+    out.doubleSided = m.doubleSided;
+    out.alphaCutoff = clamped(m.alphaCutoff, 0.0f, 1.0f);
+    if (m.alphaMode == "MASK") out.alphaMode = GltfMaterial::Alpha::Mask;
+    else if (m.alphaMode == "BLEND") {
+        out.alphaMode = GltfMaterial::Alpha::Blend;
+        warnings.push_back(what + ": alphaMode BLEND is drawn opaque (the renderer does not blend)");
+    } else if (m.alphaMode != "OPAQUE")
+        warnings.push_back(what + ": unknown alphaMode '" + m.alphaMode + "' is drawn opaque");
+    return out;
+}
+
+} // namespace
+
+int materialUvSet(const tinygltf::Model& model, int material, std::vector<std::string>& warnings) {
+    if (material < 0 || std::size_t(material) >= model.materials.size()) return 0;
+    const tinygltf::Material& m = model.materials[std::size_t(material)];
+    const auto& base = m.pbrMetallicRoughness.baseColorTexture;
+    const int set = m.normalTexture.index >= 0 ? m.normalTexture.texCoord : base.index >= 0 ? base.texCoord : 0;
+    if (m.normalTexture.index >= 0 && base.index >= 0 && base.texCoord != m.normalTexture.texCoord)
+        warnings.push_back("material " + std::to_string(material) + ": base colour reads TEXCOORD_" +
+                           std::to_string(base.texCoord) + ", normal map TEXCOORD_" +
+                           std::to_string(m.normalTexture.texCoord) + "; both are drawn with the normal map's");
+    return set;
+}
+
+std::vector<GltfMaterial> convertMaterials(const Source& source, const tinygltf::Model& model,
+                                           const std::vector<bool>& drawn, const GltfLoadOptions& options,
+                                           ImageCache& images, std::vector<std::string>& warnings) {
+    // Only the materials that are drawn are checked and converted: an unused broken one harms nothing.
+    std::vector<GltfMaterial> materials(model.materials.size());
+    for (std::size_t i = 0; i < model.materials.size(); ++i) {
+        if (i < drawn.size() && drawn[i])
+            materials[i] = convertMaterial(source, model, int(i), options.decodeTextures, images, warnings);
+        else materials[i].name = model.materials[i].name;
+    }
+    return materials;
+}
+
+} // namespace wrinkle::io::gltf
