@@ -15,6 +15,7 @@ std::set<std::string> renderOptionNames() {
 
 std::set<std::string> renderSwitchNames() {
     std::set<std::string> names{"all-modes"};
+    names.insert(sceneSwitchNames().begin(), sceneSwitchNames().end());
     names.insert(gpuSwitchNames().begin(), gpuSwitchNames().end());
     return names;
 }
@@ -58,7 +59,8 @@ RenderRequest parseRenderRequest(const Args& args) {
     int msaa = args.getInt("msaa", 1, 1, 4);
     if (msaa != 1 && msaa != 4) throw UsageError("--msaa must be 1 or 4");
     request.samples = msaa == 4 ? VK_SAMPLE_COUNT_4_BIT : VK_SAMPLE_COUNT_1_BIT;
-    request.scene = buildScene(args, request.allModes || render::findMode(settings.mode).needsUvs);
+    request.scene = buildScene(args, request.allModes || render::findMode(settings.mode).needsUvs,
+                               float(request.size.x) / float(request.size.y));
     if (auto output = args.get("output")) request.output = *output;
     return request;
 }

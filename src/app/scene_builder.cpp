@@ -1,6 +1,11 @@
+// The scene flags shared by `render`, `view` and `bench`: a procedural object (core/procedural.h) or a glTF
+// file (app/gltf_scene.h), a camera, one point light, a material and its maps.
 #include "app/scene_builder.h"
 
+#include <algorithm>
 #include <memory>
+
+#include "app/gltf_scene.h"
 
 #include "core/error.h"
 #include "core/procedural.h"
@@ -14,19 +19,29 @@ const std::vector<std::string>& sceneOptionNames() {
         "scene",     "tessellation", "light",     "light-color", "intensity",    "ambient",
         "eye",       "target",       "fov",       "base-color",  "metallic",     "roughness",
         "specular",  "shininess",    "texture",   "texture-size", "albedo",      "height",
-        "normal",    "normal-scale", "height-strength", "normal-convention"};
+        "normal",    "normal-scale", "height-strength", "normal-convention", "camera", "missing-normals"};
+    return names;
+}
+
+const std::vector<std::string>& sceneSwitchNames() {
+    static const std::vector<std::string> names = {"regenerate-tangents"};
     return names;
 }
 
 const char* sceneOptionsHelp() {
     return R"(scene:
-  --scene NAME           sphere (default), torus, plane, cube
+  --scene NAME|FILE      sphere (default), torus, plane, cube, or a glTF 2.0 file (.gltf, .glb)
   --tessellation N       rings of the sphere / tube segments of the torus (default 64; 3..2048)
+glTF files:
+  --regenerate-tangents  ignore the file's TANGENTs and build them (angle-weighted, mirrored uvs split)
+  --missing-normals M    flat (default, as glTF 2.0 3.7.2.1 requires) or smooth, for meshes without NORMAL
+  --camera N             look through the file's camera N (default: frame the scene's bounds)
+                         the file's materials are used; --albedo/--normal/--height replace their maps
 camera and light (world space):
-  --eye X,Y,Z            camera position (default 0,0.8,3.2)
-  --target X,Y,Z         point the camera looks at (default 0,0,0)
+  --eye X,Y,Z            camera position (default 0,0.8,3.2; for glTF: framing the bounds)
+  --target X,Y,Z         point the camera looks at (default 0,0,0; for glTF: the bounds' centre)
   --fov DEGREES          vertical field of view (default 40)
-  --light X,Y,Z          point light position (default 3,4,5)
+  --light X,Y,Z          point light position (default 3,4,5; for glTF: centre + radius x (3,4,5))
   --light-color R,G,B    linear light colour (default 1,1,1)
   --intensity I          light radiance = colour x intensity, no distance fall-off (default 3)
   --ambient A            ambient radiance (default 0.03)
@@ -74,21 +89,43 @@ Image8 toRgba8(const Image8& image) {
     return out;
 }
 
-render::MaterialMaps materialMaps(const Args& args, bool textured) {
-    render::MaterialMaps maps;
-    maps.normalScale = args.getFloat("normal-scale", 1.0f);
-    maps.heightStrength = clampedFloat(args, "height-strength", 16.0f, 0.0f, 1e6f);
+render::MaterialMaps proceduralMaps(const Args& args, bool textured) {
+    render::MaterialMaps maps = textureFileFlags(args);
     std::string fallback = textured && !args.has("normal") && !args.has("height") ? "rivets" : "none";
     std::vector<std::string> choices = patternNames();
     choices.emplace_back("none");
     std::string pattern = args.getChoice("texture", fallback, choices);
-    if (pattern != "none") {
-        Pattern p = parsePattern(pattern);
-        int size = args.getInt("texture-size", 256, 4, 8192);
-        maps.height = std::make_shared<ImageF>(makePatternHeight(p, size));
-        maps.normal = std::make_shared<Image8>(makePatternNormalMap(p, size, maps.heightStrength));
-        maps.baseColor = std::make_shared<Image8>(makePatternAlbedo(p, size));
-    }
+    if (pattern == "none") return maps;
+    Pattern p = parsePattern(pattern);
+    int size = args.getInt("texture-size", 256, 4, 8192);
+    if (!maps.height) maps.height = std::make_shared<ImageF>(makePatternHeight(p, size));
+    if (!maps.normal) maps.normal = std::make_shared<Image8>(makePatternNormalMap(p, size, maps.heightStrength));
+    if (!maps.baseColor) maps.baseColor = std::make_shared<Image8>(makePatternAlbedo(p, size));
+    return maps;
+}
+} // namespace
+
+void applyLightFlags(const Args& args, render::Scene& scene, glm::vec3 defaultLight) {
+    scene.light.position = args.getVec3("light", defaultLight);
+    scene.light.color = args.getVec3("light-color", {1.0f, 1.0f, 1.0f});
+    scene.light.intensity = clampedFloat(args, "intensity", 3.0f, 0.0f, 1e6f);
+    scene.ambient = glm::vec3(clampedFloat(args, "ambient", 0.03f, 0.0f, 1e6f));
+}
+
+Material materialFlags(const Args& args) {
+    Material material;
+    material.baseColor = args.getVec3("base-color", {0.8f, 0.3f, 0.2f});
+    material.metallic = clampedFloat(args, "metallic", 0.0f, 0.0f, 1.0f);
+    material.roughness = clampedFloat(args, "roughness", 0.35f, 0.02f, 1.0f);
+    material.specular = clampedFloat(args, "specular", 0.5f, 0.0f, 1e3f);
+    material.shininess = clampedFloat(args, "shininess", 64.0f, 1.0f, 1e4f);
+    return material;
+}
+
+render::MaterialMaps textureFileFlags(const Args& args) {
+    render::MaterialMaps maps;
+    maps.normalScale = args.getFloat("normal-scale", 1.0f);
+    maps.heightStrength = clampedFloat(args, "height-strength", 16.0f, 0.0f, 1e6f);
     if (auto file = args.get("albedo")) maps.baseColor = std::make_shared<Image8>(toRgba8(io::readImage8(*file)));
     if (auto file = args.get("height")) maps.height = std::make_shared<ImageF>(io::readImageFloat(*file));
     if (auto file = args.get("normal")) {
@@ -99,34 +136,28 @@ render::MaterialMaps materialMaps(const Args& args, bool textured) {
     }
     return maps;
 }
-} // namespace
 
-render::Scene buildScene(const Args& args, bool textured) {
-    render::Scene scene;
-    std::string name = args.getChoice("scene", "sphere", proceduralSceneNames());
+render::Scene buildScene(const Args& args, bool textured, float aspect) {
+    std::string name = args.get("scene", "sphere");
+    if (isGltfPath(name)) return buildGltfScene(args, name, textured, aspect);
+    std::vector<std::string> choices = proceduralSceneNames();
+    choices.emplace_back("a .gltf or .glb file");
+    if (std::find(choices.begin(), choices.end() - 1, name) == choices.end() - 1)
+        throw UsageError("unknown --scene '" + name + "'; valid: " + joinChoices(choices));
     int tessellation = args.getInt("tessellation", 64, 3, 2048);
 
+    render::Scene scene;
     scene.camera.eye = args.getVec3("eye", {0.0f, 0.8f, 3.2f});
     scene.camera.target = args.getVec3("target", {0.0f, 0.0f, 0.0f});
     if (glm::length(scene.camera.eye - scene.camera.target) < 1e-4f)
         throw UsageError("--eye and --target must differ");
     scene.camera.fovYDegrees = clampedFloat(args, "fov", 40.0f, 1.0f, 170.0f);
-    scene.light.position = args.getVec3("light", {3.0f, 4.0f, 5.0f});
-    scene.light.color = args.getVec3("light-color", {1.0f, 1.0f, 1.0f});
-    scene.light.intensity = clampedFloat(args, "intensity", 3.0f, 0.0f, 1e6f);
-    scene.ambient = glm::vec3(clampedFloat(args, "ambient", 0.03f, 0.0f, 1e6f));
-
-    Material material;
-    material.baseColor = args.getVec3("base-color", {0.8f, 0.3f, 0.2f});
-    material.metallic = clampedFloat(args, "metallic", 0.0f, 0.0f, 1.0f);
-    material.roughness = clampedFloat(args, "roughness", 0.35f, 0.02f, 1.0f);
-    material.specular = clampedFloat(args, "specular", 0.5f, 0.0f, 1e3f);
-    material.shininess = clampedFloat(args, "shininess", 64.0f, 1.0f, 1e4f);
+    applyLightFlags(args, scene, {3.0f, 4.0f, 5.0f});
 
     render::SceneObject object;
     object.mesh = proceduralMesh(name, tessellation);
-    object.material = material;
-    object.maps = materialMaps(args, textured);
+    object.material = materialFlags(args);
+    object.maps = proceduralMaps(args, textured);
     if (object.maps.baseColor) object.material.baseColor = args.getVec3("base-color", {1.0f, 1.0f, 1.0f});
     scene.objects.push_back(std::move(object));
     return scene;

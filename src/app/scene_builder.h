@@ -9,14 +9,21 @@
 
 namespace wrinkle::app {
 
-// The flags every scene-drawing command accepts (names without the leading "--").
+// The flags every scene-drawing command accepts (names without the leading "--"), and its switches.
 const std::vector<std::string>& sceneOptionNames();
+const std::vector<std::string>& sceneSwitchNames();
 // The --help text for them.
 const char* sceneOptionsHelp();
 
 std::vector<std::string> proceduralSceneNames();
 
-// `textured`: the mode reads textures, so a scene without any gets the default pattern.
-render::Scene buildScene(const Args& args, bool textured);
+// `textured`: the mode reads textures, so a procedural scene without any gets the default pattern (and a
+// glTF primitive without uvs is an error). `aspect` (width / height) frames a glTF scene's bounds.
+render::Scene buildScene(const Args& args, bool textured, float aspect = 1.0f);
+
+// The pieces buildScene assembles, shared with the glTF scene.
+void applyLightFlags(const Args& args, render::Scene& scene, glm::vec3 defaultLight);
+Material materialFlags(const Args& args);          // --base-color, --metallic, --roughness, ...
+render::MaterialMaps textureFileFlags(const Args& args); // --albedo, --normal, --height and their scales
 
 } // namespace wrinkle::app

@@ -1,5 +1,6 @@
 // `wrinkle render` and `wrinkle compare` through the real binary: exit codes, messages a person can act
 // on, nothing left behind on failure, determinism across lavapipe thread counts, and the installed tree.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -82,6 +83,26 @@ TEST(RenderCli, LavapipeThreadCountDoesNotChangeTheImage) {
     ASSERT_EQ(runCommand(wrinkle(args + (dir / "default.png").string())), 0);
     Image8 one = io::readImage8(dir / "one.png"), many = io::readImage8(dir / "default.png");
     EXPECT_EQ(one.pixels, many.pixels) << "lavapipe with 1 thread and with the default differ";
+}
+
+TEST(RenderCli, RendersAGltfFileAndExplainsWhatItCannotDo) {
+    auto dir = outputDir("RenderCliGltf");
+    const std::string model = sharedAsset("NormalTangentTest/NormalTangentTest.glb").string();
+    std::string out;
+    ASSERT_EQ(run("render --scene " + model + " --mode normalmap-tangent --size 128x128 -o " +
+                      (dir / "ntt.png").string(),
+                  &out),
+              0)
+        << out;
+    EXPECT_GT(compare::count(compare::foregroundMask(io::readImage8(dir / "ntt.png"))), 128 * 128 / 5);
+    EXPECT_EQ(run("render --scene " + model + " --camera 2 -o " + (dir / "x.png").string(), &out), 2);
+    EXPECT_NE(out.find("has 0 cameras"), std::string::npos) << out;
+    EXPECT_EQ(run("render --scene " + (dir / "missing.glb").string() + " -o " + (dir / "x.png").string(), &out), 1);
+    EXPECT_NE(out.find("missing.glb"), std::string::npos) << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << "one line: " << out;
+    EXPECT_EQ(run("render --scene teapot -o " + (dir / "x.png").string(), &out), 2);
+    EXPECT_NE(out.find(".gltf"), std::string::npos) << out;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }
 
 TEST(CompareCli, PassFailAndErrorExitCodes) {

@@ -1,0 +1,113 @@
+// A glTF file as a render::Scene (glTF 2.0 §3.7.3: each node's matrix is the lecture's per-model matrix;
+// §3.9: metallic-roughness materials map onto Cook-Torrance, base colour and normal textures onto the
+// material's maps).
+#include "app/gltf_scene.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+
+#include "app/scene_builder.h"
+#include "core/error.h"
+#include "core/orbit_camera.h"
+#include "io/gltf_loader.h"
+
+namespace wrinkle::app {
+
+bool isGltfPath(const std::string& name) {
+    std::string ext = std::filesystem::path(name).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".gltf" || ext == ".glb";
+}
+
+namespace {
+
+render::SceneObject objectFor(const io::GltfScene& gltf, const io::GltfDraw& draw, const Material& blinnPhong) {
+    const io::GltfPrimitive& primitive = gltf.primitives[std::size_t(draw.primitive)];
+    render::SceneObject object;
+    object.mesh = draw.mirrored ? primitive.mirrorMesh : primitive.mesh;
+    object.model = draw.model;
+    object.material = blinnPhong; // keeps the Blinn-Phong weights, which glTF has no field for
+    if (primitive.material < 0) return object; // §3.9.6 default material: white, metallic 1, roughness 1
+    const io::GltfMaterial& m = gltf.materials[std::size_t(primitive.material)];
+    object.material.baseColor = glm::vec3(m.baseColorFactor);
+    object.material.metallic = m.metallic;
+    object.material.roughness = std::max(m.roughness, 0.02f);
+    object.alphaFactor = m.baseColorFactor.a;
+    object.maps.baseColor = m.baseColor.image;
+    object.maps.normal = m.normal.image;
+    object.maps.normalScale = m.normalScale;
+    object.maps.clampToEdge = m.normal.image ? m.normal.clampToEdge : m.baseColor.clampToEdge;
+    object.doubleSided = m.doubleSided;
+    object.alphaMask = m.alphaMode == io::GltfMaterial::Alpha::Mask;
+    object.alphaCutoff = m.alphaCutoff;
+    return object;
+}
+
+Camera sceneCamera(const Args& args, const io::GltfScene& gltf, float aspect) {
+    Camera like;
+    like.fovYDegrees = args.getFloat("fov", 40.0f);
+    Camera camera = frameBounds(like, gltf.boundsMin, gltf.boundsMax, aspect);
+    if (auto index = args.get("camera")) {
+        int i = args.getInt("camera", 0, 0, 1 << 20);
+        if (std::size_t(i) >= gltf.cameras.size())
+            throw UsageError("--camera " + *index + ": " + gltf.path.string() + " has " +
+                             std::to_string(gltf.cameras.size()) + " cameras");
+        const io::GltfCamera& c = gltf.cameras[std::size_t(i)];
+        if (!c.problem.empty()) throw Error(gltf.path.string() + ": " + c.problem);
+        camera.eye = c.eye, camera.target = c.target, camera.up = c.up;
+        camera.fovYDegrees = c.yFovDegrees;
+        camera.nearZ = c.nearZ;
+        if (c.farZ > 0.0f) camera.farZ = c.farZ;
+        return camera;
+    }
+    if (args.has("eye")) { // the user's eye; target, near and far still from the bounds
+        camera.eye = args.getVec3("eye", camera.eye);
+        camera.target = args.getVec3("target", camera.target);
+        float radius = glm::length(gltf.boundsMax - gltf.boundsMin) * 0.5f;
+        float distance = glm::length(camera.eye - camera.target);
+        camera.nearZ = std::max(distance - radius * 1.5f, distance * 1e-3f);
+        camera.farZ = distance + radius * 2.0f;
+    }
+    return camera;
+}
+
+} // namespace
+
+render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path, bool textured, float aspect) {
+    io::GltfLoadOptions options;
+    options.regenerateTangents = args.flag("regenerate-tangents");
+    options.missingNormals = args.getChoice("missing-normals", "flat", {"flat", "smooth"}) == "smooth"
+                                 ? io::MissingNormals::Smooth
+                                 : io::MissingNormals::Flat;
+    io::GltfScene gltf = io::loadGltf(path, options);
+    for (const std::string& warning : gltf.warnings)
+        std::fprintf(stderr, "wrinkle: %s: warning: %s\n", path.string().c_str(), warning.c_str());
+    if (gltf.draws.empty()) throw Error(path.string() + ": the scene draws nothing (no mesh is placed by its nodes)");
+
+    render::Scene scene;
+    scene.camera = sceneCamera(args, gltf, aspect);
+    glm::vec3 centre = (gltf.boundsMin + gltf.boundsMax) * 0.5f;
+    float radius = std::max(glm::length(gltf.boundsMax - gltf.boundsMin) * 0.5f, 1e-4f);
+    applyLightFlags(args, scene, centre + radius * glm::vec3(3.0f, 4.0f, 5.0f));
+
+    Material blinnPhong = materialFlags(args);
+    render::MaterialMaps overrides = textureFileFlags(args);
+    for (const io::GltfDraw& draw : gltf.draws) {
+        render::SceneObject object = objectFor(gltf, draw, blinnPhong);
+        const io::GltfPrimitive& p = gltf.primitives[std::size_t(draw.primitive)];
+        if (textured && !object.mesh->hasUvs)
+            throw Error(path.string() + ": mesh " + std::to_string(p.meshIndex) + " primitive " +
+                        std::to_string(p.primitiveIndex) + " has no TEXCOORD_" + std::to_string(p.uvSet) +
+                        ", and this mode samples textures through uvs (try --mode fragment)");
+        if (overrides.baseColor) object.maps.baseColor = overrides.baseColor;
+        if (overrides.normal) object.maps.normal = overrides.normal;
+        if (overrides.height) object.maps.height = overrides.height;
+        if (args.has("normal-scale")) object.maps.normalScale = overrides.normalScale;
+        object.maps.heightStrength = overrides.heightStrength;
+        scene.objects.push_back(std::move(object));
+    }
+    return scene;
+}
+
+} // namespace wrinkle::app

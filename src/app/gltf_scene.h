@@ -1,0 +1,19 @@
+// A glTF file as a render::Scene: one SceneObject per drawn primitive with its node's model matrix and its
+// material, a camera that frames the bounds (or one of the file's), a light placed from the bounds.
+#pragma once
+
+#include <filesystem>
+
+#include "app/args.h"
+#include "render/scene.h"
+
+namespace wrinkle::app {
+
+// True when `name` (a --scene value) names a glTF file rather than a procedural scene.
+bool isGltfPath(const std::string& name);
+
+// `textured`: the mode samples textures through uvs, so a primitive without uvs is an error naming it.
+// Prints the loader's warnings to stderr, one line each, prefixed with the file.
+render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path, bool textured, float aspect);
+
+} // namespace wrinkle::app
