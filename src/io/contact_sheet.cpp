@@ -45,7 +45,10 @@ Image8 composeContactSheet(const std::vector<LabelledImage>& cells, int columns)
         OIIO::ImageSpec cellSpec(w, h, 4, OIIO::TypeDesc::UINT8);
         OIIO::ImageBuf cell(cellSpec, const_cast<uint8_t*>(cells[i].image.pixels.data()));
         OIIO::ImageBufAlgo::paste(sheet, cx, cy + strip, 0, 0, cell);
-        if (!OIIO::ImageBufAlgo::render_text(sheet, cx + 6, cy + strip - 6, cells[i].label, fontSize, font,
+        int labelSize = fontSize; // long labels shrink to fit their cell rather than run into the next
+        while (labelSize > 7 && OIIO::ImageBufAlgo::text_size(cells[i].label, labelSize, font).width() > w - 10)
+            --labelSize;
+        if (!OIIO::ImageBufAlgo::render_text(sheet, cx + 6, cy + strip - 6, cells[i].label, labelSize, font,
                                              textColor))
             throw Error("contact sheet: cannot draw labels (" + sheet.geterror() +
                         "); install fonts-dejavu-core");
