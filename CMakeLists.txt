@@ -43,6 +43,8 @@ if(WRINKLE_SANITIZE)
   target_compile_options(wrinkle_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                    -fno-sanitize-recover=undefined)
   target_link_options(wrinkle_options INTERFACE -fsanitize=address,undefined)
+  # Debian's glslang is built without RTTI: UBSan's vptr check would need its typeinfo and cannot link.
+  set_source_files_properties(src/gpu/shader_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()
 target_include_directories(wrinkle_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src
                                                      ${CMAKE_CURRENT_SOURCE_DIR}/shaders/lib)

@@ -35,6 +35,8 @@ endfunction()
 
 wrinkle_test_suite(wrinkle_core_tests core wrinkle_core)
 wrinkle_test_suite(wrinkle_io_tests io wrinkle_io)
+# Every file of the glTF-Validator's test corpus through io::loadGltf: label `badinput` (slow under ASan).
+wrinkle_test_suite(wrinkle_badinput_tests badinput wrinkle_io)
 wrinkle_test_suite(wrinkle_gpu_tests gpu wrinkle_app wrinkle_render wrinkle_io wrinkle_compare)
 if(TARGET wrinkle_gpu_tests)
   target_compile_definitions(wrinkle_gpu_tests PRIVATE WRINKLE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

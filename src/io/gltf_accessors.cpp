@@ -47,6 +47,10 @@ const std::uint8_t* viewBytes(const Source& source, const tinygltf::Model& model
     if (view.buffer < 0 || std::size_t(view.buffer) >= model.buffers.size())
         source.fail(what + ": buffer view " + std::to_string(viewIndex) + " names buffer " +
                     std::to_string(view.buffer) + ", which does not exist");
+    auto missing = source.unavailableBuffers.find(view.buffer);
+    if (missing != source.unavailableBuffers.end())
+        source.fail(what + ": buffer view " + std::to_string(viewIndex) + " reads buffer " +
+                    std::to_string(view.buffer) + ", which " + missing->second);
     const std::vector<unsigned char>& data = model.buffers[std::size_t(view.buffer)].data;
     const std::uint64_t viewOffset = view.byteOffset, viewLength = view.byteLength;
     if (viewOffset > data.size() || viewLength > data.size() - viewOffset)
@@ -147,8 +151,9 @@ AccessorData readAccessor(const Source& source, const tinygltf::Model& model, in
         data.bytes.resize(data.count * elementSize);
         copyStrided(from, stride, data.count, elementSize, data.bytes.data());
     } else {
-        if (!accessor.sparse.isSparse) source.fail(name + ": has neither a buffer view nor sparse values");
-        data.bytes.assign(data.count * elementSize, 0); // §3.6.2.3: no buffer view means zeros
+        // §3.6.2.1: "When bufferView is undefined, the accessor MUST be initialized with zeros"; sparse
+        // values or an extension may then override them.
+        data.bytes.assign(data.count * elementSize, 0);
     }
     if (accessor.sparse.isSparse) applySparse(source, model, accessor, data, name);
     return data;

@@ -110,8 +110,6 @@ bool keepEncodedImage(tinygltf::Image* image, const int index, std::string* err,
     return true;
 }
 
-using Json = nlohmann::json;
-
 std::uint64_t unsignedField(const Json& object, const char* key, std::uint64_t fallback, bool& ok) {
     auto it = object.find(key);
     if (it == object.end()) return fallback;
@@ -154,17 +152,6 @@ void preflight(const Source& source, const Json& root) {
     }
 }
 
-// The JSON chunk of a GLB, when its header is sound enough to find it (otherwise tinygltf reports).
-bool glbJson(const std::vector<unsigned char>& bytes, std::string& json) {
-    if (bytes.size() < 20) return false;
-    std::uint32_t length = 0, format = 0;
-    std::memcpy(&length, bytes.data() + 12, 4);
-    std::memcpy(&format, bytes.data() + 16, 4);
-    if (format != 0x4E4F534Au || std::uint64_t(length) + 20 > bytes.size()) return false;
-    json.assign(reinterpret_cast<const char*>(bytes.data() + 20), length);
-    return true;
-}
-
 void checkVersionAndExtensions(const Source& source, const tinygltf::Model& model) {
     const std::string& version = model.asset.version;
     if (version.empty() || version[0] != '2' || (version.size() > 1 && version[1] != '.'))
@@ -180,7 +167,7 @@ void checkVersionAndExtensions(const Source& source, const tinygltf::Model& mode
 
 } // namespace
 
-tinygltf::Model readDocument(const Source& source, std::vector<std::string>& warnings) {
+tinygltf::Model readDocument(Source& source, std::vector<std::string>& warnings) {
     std::vector<unsigned char> bytes;
     std::string error;
     if (!readBoundedFile(source.path, source.limits.maxFileBytes, bytes, error)) source.fail(error);
@@ -188,17 +175,26 @@ tinygltf::Model readDocument(const Source& source, std::vector<std::string>& war
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     if (bytes.size() >= 0xFFFFFFF0u) source.fail("the file is larger than 4 GiB");
 
-    std::string json;
-    if (!binary) json.assign(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    if (!binary || glbJson(bytes, json)) {
-        Json root = Json::parse(json, nullptr, /*allow_exceptions=*/false);
-        if (!root.is_discarded()) preflight(source, root);
-    }
-
     fs::path folder = fs::absolute(source.path).lexically_normal().parent_path();
     FileSystemContext files{folder.string(), source.limits.maxFileBytes};
     while (files.folder.size() > 1 && files.folder.back() == '/') files.folder.pop_back();
     tinygltf::FsCallbacks callbacks{&fileExists, &expandFilePath, &readWholeFile, &refuseWrite, &files};
+
+    GlbLayout layout;
+    std::string json = binary ? checkedGlbJson(source, bytes, layout)
+                              : std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    if (json.size() >= 3 && std::memcmp(json.data(), "\xEF\xBB\xBF", 3) == 0)
+        source.fail("the JSON begins with a byte-order mark, which glTF forbids (§3.1: UTF-8 without BOM)");
+    Json root = Json::parse(json, nullptr, /*allow_exceptions=*/false);
+    if (!root.is_discarded()) {
+        bool changed = replaceUnavailableBuffers(source, root, binary, layout.binOffset != 0, files.folder);
+        changed = integralNumbersAsIntegers(root) || changed;
+        for (const auto& [index, reason] : source.unavailableBuffers)
+            warnings.push_back("buffer " + std::to_string(index) + " " + reason + ": whatever reads it is refused");
+        preflight(source, root);
+        if (changed) json = root.dump();
+        if (binary && (changed || layout.unknownChunks || layout.trailingBytes)) bytes = rebuiltGlb(bytes, json, layout);
+    }
 
     tinygltf::Model model;
     ImageHookContext hook{&model};

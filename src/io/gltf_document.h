@@ -4,8 +4,11 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "io/tinygltf_config.h"
 
@@ -17,6 +20,9 @@ namespace wrinkle::io::gltf {
 struct Source {
     std::filesystem::path path;
     GltfLimits limits;
+    // Buffers readDocument could not load (no uri in a .gltf, a remote uri, a missing file, ...) and why:
+    // a file is refused for them only when something drawn reads them.
+    std::map<int, std::string> unavailableBuffers;
 
     [[noreturn]] void fail(const std::string& reason) const;
 };
@@ -25,7 +31,29 @@ struct Source {
 // limits, regular files only, no look-ups outside the file's folder), a pre-flight check of the indices
 // tinygltf would follow blindly, and an image hook that keeps each image's encoded bytes in
 // tinygltf::Image::image (bits = 0): pixels are decoded later, and only for the textures that are drawn.
-tinygltf::Model readDocument(const Source& source, std::vector<std::string>& warnings);
+// A GLB's chunk layout is checked first (§4.4.3); buffers tinygltf would fail on eagerly but that may be
+// unused are swapped for empty placeholders and listed in source.unavailableBuffers.
+tinygltf::Model readDocument(Source& source, std::vector<std::string>& warnings);
+
+// gltf_container.cpp: what readDocument checks and repairs before tinygltf parses.
+using Json = nlohmann::json;
+struct GlbLayout {
+    std::size_t binOffset = 0, binLength = 0; // the BIN chunk's data, binOffset 0 when there is none
+    bool unknownChunks = false;               // chunks of other types (ignored, as §4.4.3.2 says)
+    bool trailingBytes = false;               // bytes after the header's length (ignored)
+};
+// The JSON chunk of a GLB whose chunk layout is sound (§4.4.3); throws naming what is wrong.
+std::string checkedGlbJson(const Source& source, const std::vector<unsigned char>& bytes, GlbLayout& layout);
+// The same GLB with `json` as its JSON chunk and only the BIN chunk after it.
+std::vector<unsigned char> rebuiltGlb(const std::vector<unsigned char>& bytes, std::string json,
+                                      const GlbLayout& layout);
+// Swaps buffers tinygltf cannot load (no uri outside a GLB, remote or missing files, data URIs it does not
+// decode) for empty ones, recording why in source.unavailableBuffers. Returns whether `root` changed.
+bool replaceUnavailableBuffers(Source& source, Json& root, bool binary, bool hasBin,
+                               const std::filesystem::path& folder);
+
+// Rewrites every float that holds an integer (1.0) as that integer. Returns whether anything changed.
+bool integralNumbersAsIntegers(Json& value);
 
 // Decodes an image kept encoded by readDocument into RGBA8 (OpenImageIO, from memory, limits checked
 // from the header before the pixels are allocated).

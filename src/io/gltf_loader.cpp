@@ -119,6 +119,14 @@ class SceneWalker {
             scene_.warnings.push_back(what + ": non-uniform scale or shear; model-space lighting is approximate");
         const auto& primitives = model_.meshes[std::size_t(mesh)].primitives;
         for (std::size_t p = 0; p < primitives.size(); ++p) {
+            // §3.7.2.1: "When positions are not specified, client implementations SHOULD skip primitive's
+            // rendering".
+            if (!primitives[p].attributes.count("POSITION")) {
+                if (skippedNoPosition_.insert({mesh, int(p)}).second)
+                    scene_.warnings.push_back("mesh " + std::to_string(mesh) + " primitive " + std::to_string(p) +
+                                              " has no POSITION: not drawn");
+                continue;
+            }
             if (scene_.draws.size() >= options_.limits.maxDraws)
                 source_.fail("more than " + std::to_string(options_.limits.maxDraws) + " primitives to draw");
             scene_.draws.push_back({primitiveIndex(mesh, int(p)), world, det < 0.0f});
@@ -158,9 +166,40 @@ class SceneWalker {
     std::vector<bool> onPath_;
     std::map<std::pair<int, int>, int> converted_;
     std::set<std::string> warnedNonUniform_;
+    std::set<std::pair<int, int>> skippedNoPosition_;
     std::size_t visits_ = 0, vertices_ = 0, indices_ = 0;
     bool skinned_ = false;
 };
+
+// §3.7.3: "nodes MUST form disjoint strict trees". A loop is refused wherever it is, also among nodes no
+// scene reaches (a file whose every node is some node's child has no roots, and would silently draw nothing).
+void refuseLoops(const Source& source, const tinygltf::Model& model) {
+    enum : std::uint8_t { Unseen, OnPath, Done };
+    std::vector<std::uint8_t> state(model.nodes.size(), Unseen);
+    std::vector<std::pair<std::size_t, std::size_t>> stack; // node, next child
+    for (std::size_t root = 0; root < model.nodes.size(); ++root) {
+        if (state[root] != Unseen) continue;
+        stack.assign(1, {root, 0});
+        state[root] = OnPath;
+        while (!stack.empty()) {
+            auto& [node, next] = stack.back();
+            const auto& children = model.nodes[node].children;
+            if (next == children.size()) {
+                state[node] = Done;
+                stack.pop_back();
+                continue;
+            }
+            const int child = children[next++];
+            if (child < 0 || std::size_t(child) >= model.nodes.size()) continue; // the walk reports it if drawn
+            if (state[std::size_t(child)] == OnPath)
+                source.fail("node " + std::to_string(child) + " is its own ancestor (a loop in the node tree)");
+            if (state[std::size_t(child)] == Unseen) {
+                state[std::size_t(child)] = OnPath;
+                stack.push_back({std::size_t(child), 0});
+            }
+        }
+    }
+}
 
 // §3.5: the default scene, else scene 0; a file without scenes draws its root nodes, and a file without
 // nodes draws each mesh once where it stands (the validator's test files are often just that).
@@ -204,6 +243,7 @@ GltfScene loadGltf(const std::filesystem::path& path, const GltfLoadOptions& opt
     tinygltf::Model model = gltf::readDocument(source, scene.warnings);
 
     SceneWalker walker(source, model, options, scene);
+    refuseLoops(source, model);
     walkScene(source, model, walker);
     if (walker.skinned()) scene.warnings.push_back("skins and morph targets are ignored: drawn in the rest pose");
     if (!model.animations.empty()) scene.warnings.push_back("animations are ignored");

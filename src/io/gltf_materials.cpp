@@ -36,9 +36,11 @@ TextureRef textureRef(const Source& source, const tinygltf::Model& model, int te
     if (texture < 0 || std::size_t(texture) >= model.textures.size())
         source.fail(what + ": texture " + std::to_string(texture) + " does not exist");
     const tinygltf::Texture& t = model.textures[std::size_t(texture)];
-    if (t.source < 0 || std::size_t(t.source) >= model.images.size())
-        source.fail(what + ": texture " + std::to_string(texture) + " has no image wrinkle can read (source " +
-                    std::to_string(t.source) + ")");
+    // §3.8.2: without `source` an extension should supply the image; none that wrinkle reads does, so
+    // the texture is left out (image -1) rather than the whole model.
+    if (t.source >= 0 && std::size_t(t.source) >= model.images.size())
+        source.fail(what + ": texture " + std::to_string(texture) + " reads image " + std::to_string(t.source) +
+                    ", which does not exist");
     TextureRef ref{t.source, nullptr};
     if (t.sampler >= 0) {
         if (std::size_t(t.sampler) >= model.samplers.size())
@@ -56,6 +58,10 @@ GltfTexture loadTexture(const Source& source, const tinygltf::Model& model, int 
     out.texCoord = texCoord;
     if (texture < 0) return out;
     TextureRef ref = textureRef(source, model, texture, what);
+    if (ref.image < 0) {
+        warnings.push_back(what + ": texture " + std::to_string(texture) + " has no source image; drawn without it");
+        return out;
+    }
     if (ref.sampler) {
         const int s = ref.sampler->wrapS, t = ref.sampler->wrapT;
         out.clampToEdge = s == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE && t == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
@@ -104,9 +110,11 @@ GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model,
         // The renderer has one metallic and one roughness per object: the texture's means stand in for it.
         TextureRef ref = textureRef(source, model, pbr.metallicRoughnessTexture.index,
                                     what + " metallicRoughnessTexture");
-        std::shared_ptr<const Image8> mr = images.get(ref.image);
-        out.roughness *= channelMean(*mr, 1);
-        out.metallic *= channelMean(*mr, 2);
+        if (ref.image >= 0) {
+            std::shared_ptr<const Image8> mr = images.get(ref.image);
+            out.roughness *= channelMean(*mr, 1);
+            out.metallic *= channelMean(*mr, 2);
+        }
         warnings.push_back(what + ": metallicRoughnessTexture averaged to metallic " + std::to_string(out.metallic) +
                            ", roughness " + std::to_string(out.roughness) + " (no per-texel metallic/roughness)");
     }

@@ -23,11 +23,17 @@ const char* modeName(int mode) {
 }
 
 // §3.7.2.1: strips and fans as triangle lists, winding kept (odd strip triangles swap their first two).
-std::vector<std::uint32_t> triangleList(const Source& source, int mode, std::vector<std::uint32_t> indices,
-                                        const std::string& what) {
+// A TRIANGLES list whose count is not a multiple of 3 draws its complete triangles, as a GPU would (the
+// validator only warns: MESH_PRIMITIVE_INCOMPATIBLE_MODE).
+std::vector<std::uint32_t> triangleList(int mode, std::vector<std::uint32_t> indices, const std::string& what,
+                                        std::vector<std::string>& warnings) {
     if (mode == TINYGLTF_MODE_TRIANGLES) {
-        if (indices.size() % 3 != 0)
-            source.fail(what + ": " + std::to_string(indices.size()) + " indices, not a multiple of 3");
+        if (indices.size() % 3 != 0) {
+            warnings.push_back(what + ": " + std::to_string(indices.size()) +
+                               " vertices for TRIANGLES, not a multiple of 3; the last " +
+                               std::to_string(indices.size() % 3) + " are ignored");
+            indices.resize(indices.size() - indices.size() % 3);
+        }
         return indices;
     }
     std::vector<std::uint32_t> list;
@@ -184,7 +190,7 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
     }
 
     auto mesh = std::make_shared<Mesh>();
-    mesh->indices = triangleList(source, mode, std::move(indices), what);
+    mesh->indices = triangleList(mode, std::move(indices), what, warnings);
     mesh->vertices.resize(vertexCount);
     mesh->hasUvs = uv.accessor >= 0;
     mesh->hasTangents = false;
