@@ -9,6 +9,7 @@ namespace wrinkle::app {
 
 int runRender(const std::vector<std::string>& args);
 int runHeight2Normal(const std::vector<std::string>& args);
+int runTangents(const std::vector<std::string>& args);
 int runCompare(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
 int runView(const std::vector<std::string>& args);

@@ -14,6 +14,7 @@ constexpr const char* kUsage = R"(usage: wrinkle COMMAND [options]   (wrinkle CO
 commands:
   render         render a scene headless to an image (PNG, EXR, TIFF)
   height2normal  convert a height map into a normal map
+  tangents       write a glTF model back with wrinkle's tangent frames (TANGENT attributes)
   compare        compare two images: metrics, thresholds, diff pictures (exit 1 when over)
   bench          GPU time per frame of each mode, against flat in the same run
   view           interactive viewer (GLFW window): orbit camera, mode keys, hot reload, screenshots
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     try {
         if (command == "render") return wrinkle::app::runRender(args);
         if (command == "height2normal") return wrinkle::app::runHeight2Normal(args);
+        if (command == "tangents") return wrinkle::app::runTangents(args);
         if (command == "compare") return wrinkle::app::runCompare(args);
         if (command == "bench") return wrinkle::app::runBench(args);
         if (command == "view") return wrinkle::app::runView(args);

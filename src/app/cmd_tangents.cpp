@@ -1,0 +1,67 @@
+// `wrinkle tangents`: bakes our tangent frames (DESIGN.md "Per-vertex frame", the lecture's UVW^-1 x TriM)
+// into a glTF file as TANGENT attributes (glTF 2.0 §3.7.2.1), so other viewers draw what wrinkle draws.
+// The work is io/gltf_writer; this file is flags and the report line.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/args.h"
+#include "app/commands.h"
+#include "io/gltf_writer.h"
+
+namespace wrinkle::app {
+namespace {
+
+constexpr const char* kHelp = R"(usage: wrinkle tangents IN.gltf|IN.glb OUT.gltf|OUT.glb [--force]
+
+Rewrites every drawn primitive of a glTF 2.0 model with tangent frames made by wrinkle's builder:
+T = dP/du per triangle (the lecture's UVW^-1 x TriM), summed per vertex weighted by corner angle,
+Gram-Schmidt against N, handedness w = +-1 with the bitangent -dP/dv that glTF's top-left uv origin
+asks for. Vertices whose triangles disagree in handedness (mirrored uvs) are split in two, so the
+output may have more vertices than the input; the report says how many.
+
+Each drawn primitive is written as POSITION, NORMAL, TEXCOORD_0, TANGENT (vec4) and 32-bit indices,
+as a triangle list (strips and fans converted; missing normals made flat). Attributes the rebuilt
+vertices do not carry (COLOR_n, JOINTS_n, WEIGHTS_n, other TEXCOORD_n) and morph targets are dropped,
+each with a warning. Materials, textures, nodes, cameras and animations are kept. The output stands
+alone: all buffers become one, images move into it; .glb is binary, .gltf embeds its buffer as a data
+URI. It is written to a temporary file beside OUT and renamed into place.
+
+options:
+  --force       replace OUT when it exists
+  -h, --help    this text
+
+OUT must differ from IN. Exit status: 0 done, 1 a model could not be read or written, 2 a usage mistake.
+)";
+
+} // namespace
+
+int runTangents(const std::vector<std::string>& argv) {
+    if (std::find_if(argv.begin(), argv.end(), [](const std::string& a) { return a == "-h" || a == "--help"; }) !=
+        argv.end()) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    Args args(argv, {"force", "help"}, {});
+    if (args.positionals().size() != 2)
+        throw UsageError("expects two paths, IN and OUT; got " + std::to_string(args.positionals().size()) +
+                         " (see --help)");
+    const std::filesystem::path input = args.positionals()[0], output = args.positionals()[1];
+    std::error_code ec;
+    if (!args.flag("force") && std::filesystem::exists(output, ec))
+        throw UsageError(output.string() + " exists; pass --force to replace it");
+
+    const io::TangentRewriteReport r = io::writeGltfWithTangents(input, output);
+    for (const std::string& warning : r.warnings) std::printf("warning: %s\n", warning.c_str());
+    std::printf("%s -> %s: %zu primitive(s) rewritten, vertices %zu -> %zu (%zu split where uv handedness "
+                "changes)%s\n",
+                input.string().c_str(), output.string().c_str(), r.primitives, r.verticesBefore, r.verticesAfter,
+                r.splitVertices,
+                r.withoutUvs ? (", " + std::to_string(r.withoutUvs) + " without uvs written without TANGENT").c_str()
+                             : "");
+    return 0;
+}
+
+} // namespace wrinkle::app
