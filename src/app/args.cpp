@@ -114,4 +114,10 @@ std::string Args::getChoice(const std::string& name, const std::string& fallback
     throw UsageError("unknown --" + name + " '" + value + "'; valid: " + joinChoices(choices));
 }
 
+bool wantsHelp(const std::vector<std::string>& argv) {
+    for (const auto& a : argv)
+        if (a == "-h" || a == "--help") return true;
+    return false;
+}
+
 } // namespace wrinkle::app

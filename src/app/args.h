@@ -45,4 +45,7 @@ class Args {
 
 std::string joinChoices(const std::vector<std::string>& choices);
 
+// True when any argument is -h or --help (checked before parsing, so help works beside any mistake).
+bool wantsHelp(const std::vector<std::string>& argv);
+
 } // namespace wrinkle::app

@@ -183,8 +183,7 @@ std::string convert(const Image<In>& height, Request& r, const std::string& desc
 } // namespace
 
 int runHeight2Normal(const std::vector<std::string>& argv) {
-    if (std::find_if(argv.begin(), argv.end(), [](const std::string& a) { return a == "-h" || a == "--help"; }) !=
-        argv.end()) {
+    if (wantsHelp(argv)) {
         std::fputs(kHelp, stdout);
         return 0;
     }

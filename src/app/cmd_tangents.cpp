@@ -39,8 +39,7 @@ OUT must differ from IN. Exit status: 0 done, 1 a model could not be read or wri
 } // namespace
 
 int runTangents(const std::vector<std::string>& argv) {
-    if (std::find_if(argv.begin(), argv.end(), [](const std::string& a) { return a == "-h" || a == "--help"; }) !=
-        argv.end()) {
+    if (wantsHelp(argv)) {
         std::fputs(kHelp, stdout);
         return 0;
     }

@@ -52,7 +52,9 @@ VkSurfaceKHR ViewerWindow::createSurface(VkInstance instance) const {
 }
 
 FrameInput ViewerWindow::poll() {
-    glfwPollEvents();
+    VkExtent2D size = framebufferSize();
+    if (size.width == 0 || size.height == 0) glfwWaitEventsTimeout(0.1); // minimised: sleep, do not spin
+    else glfwPollEvents();
     FrameInput input = std::move(pending_);
     pending_ = {};
     return input;

@@ -19,18 +19,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int code;
-    std::string output;
-};
+using test::CliRun;
 
-CliRun h2n(const std::string& arguments) {
-    CliRun r;
-    r.code = test::runCommand("'" + test::wrinkleBinary().string() + "' height2normal " + arguments, &r.output);
-    return r;
-}
+CliRun h2n(const std::string& arguments) { return test::runWrinkle("height2normal " + arguments); }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) { return test::quoted(p); }
 
 
 using test::filesIn;

@@ -17,18 +17,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int code;
-    std::string output;
-};
+using test::CliRun;
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) { return test::quoted(p); }
 
-CliRun tangents(const std::string& arguments) {
-    CliRun r;
-    r.code = test::runCommand(q(test::wrinkleBinary()) + " tangents " + arguments, &r.output);
-    return r;
-}
+CliRun tangents(const std::string& arguments) { return test::runWrinkle("tangents " + arguments); }
 
 std::size_t lines(const std::string& text) { return std::size_t(std::count(text.begin(), text.end(), '\n')); }
 

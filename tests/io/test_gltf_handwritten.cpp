@@ -26,14 +26,7 @@ using Json = GltfBuilder::Json;
 
 constexpr int kFloat = 5126, kU8 = 5121, kU16 = 5123, kU32 = 5125;
 
-std::string errorOf(const std::function<void()>& call) {
-    try {
-        call();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
+using test::errorOf;
 
 // The quad as one primitive of mesh 0 (float attributes, u32 indices); returns the builder for more.
 GltfBuilder quadFile(int indexType = kU32) {

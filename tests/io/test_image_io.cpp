@@ -31,14 +31,7 @@ Image<T> gradient(int w, int h, int c, int maxValue) {
     return image;
 }
 
-std::string errorOf(const std::function<void()>& call) {
-    try {
-        call();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
+using test::errorOf;
 
 
 

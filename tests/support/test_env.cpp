@@ -1,5 +1,7 @@
 #include "support/test_env.h"
 
+#include "core/error.h"
+
 #include <algorithm>
 #include <array>
 #include <fstream>
@@ -68,6 +70,23 @@ std::vector<std::string> filesIn(const std::filesystem::path& dir) {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) names.push_back(entry.path().filename().string());
     std::sort(names.begin(), names.end());
     return names;
+}
+
+CliRun runWrinkle(const std::string& arguments) {
+    CliRun r;
+    r.code = runCommand(quoted(wrinkleBinary()) + " " + arguments, &r.output);
+    return r;
+}
+
+std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+
+std::string errorOf(const std::function<void()>& call) {
+    try {
+        call();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
 }
 
 } // namespace wrinkle::test

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,18 @@ std::filesystem::path outputDir(const std::string& testName);
 
 // Runs a shell command, returns its exit code; stdout+stderr captured into `output` when given.
 int runCommand(const std::string& command, std::string* output = nullptr);
+
+// A run of the real wrinkle binary: `arguments` as a shell would split them, stdout+stderr captured.
+struct CliRun {
+    int code;
+    std::string output;
+};
+CliRun runWrinkle(const std::string& arguments);
+// A path in single quotes, for the shell.
+std::string quoted(const std::filesystem::path& path);
+
+// The message of the wrinkle::Error that `call` throws, or "no error".
+std::string errorOf(const std::function<void()>& call);
 
 // Whole files as bytes, and a folder's file names sorted: for tests that check what was (not) written.
 std::string readBytes(const std::filesystem::path& path);
