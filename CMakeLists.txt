@@ -7,6 +7,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON) # the static layers also link into the image module
 
 option(WRINKLE_WERROR "Treat warnings as errors (the CI configuration)" OFF)
 option(WRINKLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -24,6 +25,7 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 # OIIO's own CMake config on Debian 12 points at a missing /usr/include/opencv4: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(PNG REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
 # ---- warnings and sanitizers ------------------------------------------------------------------------
@@ -65,7 +67,16 @@ function(wrinkle_layer name dir)
 endfunction()
 
 wrinkle_layer(wrinkle_core core glm::glm Threads::Threads)
-wrinkle_layer(wrinkle_io io wrinkle_core PkgConfig::OIIO)
+wrinkle_layer(wrinkle_io io wrinkle_core PNG::PNG ${CMAKE_DL_LIBS})
+# OpenImageIO lives in a module loaded on first use (src/io/image_backend.h): linking it would cost every
+# process ~0.3 s of relocations across its 261 shared libraries before main().
+file(GLOB oiio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/oiio/*.cpp)
+add_library(wrinkle_oiio MODULE ${oiio_sources})
+target_link_libraries(wrinkle_oiio PRIVATE wrinkle_options PkgConfig::OIIO)
+set_property(SOURCE src/io/image_backend.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  WRINKLE_BUILD_IMAGE_MODULE="$<TARGET_FILE:wrinkle_oiio>"
+  WRINKLE_INSTALL_MODULE_SUBDIR="${CMAKE_INSTALL_LIBDIR}/wrinkle")
+add_dependencies(wrinkle_io wrinkle_oiio)
 target_include_directories(wrinkle_options SYSTEM INTERFACE ${TINYGLTF_INCLUDE_DIR})
 wrinkle_layer(wrinkle_gpu gpu wrinkle_core Vulkan::Vulkan glslang::glslang glslang::SPIRV
               glslang::glslang-default-resource-limits)
@@ -81,6 +92,7 @@ set_property(SOURCE src/gpu/shader_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   WRINKLE_INSTALL_SHADER_SUBDIR="${CMAKE_INSTALL_DATADIR}/wrinkle/shaders")
 
 install(TARGETS wrinkle RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS wrinkle_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/wrinkle) # see io/image_backend.cpp
 install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/wrinkle/shaders)
 
 # ---- tests and benchmarks ---------------------------------------------------------------------------

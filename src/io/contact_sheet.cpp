@@ -4,10 +4,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include "core/error.h"
+#include "io/image_backend.h"
 
 namespace wrinkle::io {
 
@@ -34,27 +32,24 @@ Image8 composeContactSheet(const std::vector<LabelledImage>& cells, int columns)
     const int strip = fontSize + 8;
     const int cellH = h + strip;
 
-    OIIO::ImageSpec spec(columns * w, rows * cellH, 4, OIIO::TypeDesc::UINT8);
-    OIIO::ImageBuf sheet(spec);
-    const float background[4] = {0.09f, 0.09f, 0.10f, 1.0f};
-    OIIO::ImageBufAlgo::fill(sheet, background);
+    Image8 out(columns * w, rows * cellH, 4);
+    const std::uint8_t background[4] = {23, 23, 26, 255};
+    for (std::size_t p = 0; p < out.pixels.size(); p += 4) std::memcpy(&out.pixels[p], background, 4);
+    const std::size_t cellRow = std::size_t(w) * 4;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+        int cx = int(i) % columns * w, cy = int(i) / columns * cellH + strip;
+        for (int y = 0; y < h; ++y)
+            std::memcpy(&out.at(cx, cy + y), &cells[i].image.pixels[std::size_t(y) * cellRow], cellRow);
+    }
+    ImageBackend& text = imageBackend();
     const std::string font = labelFont();
     const float textColor[4] = {0.92f, 0.92f, 0.92f, 1.0f};
     for (std::size_t i = 0; i < cells.size(); ++i) {
         int cx = int(i) % columns * w, cy = int(i) / columns * cellH;
-        OIIO::ImageSpec cellSpec(w, h, 4, OIIO::TypeDesc::UINT8);
-        OIIO::ImageBuf cell(cellSpec, const_cast<uint8_t*>(cells[i].image.pixels.data()));
-        OIIO::ImageBufAlgo::paste(sheet, cx, cy + strip, 0, 0, cell);
         int labelSize = fontSize; // long labels shrink to fit their cell rather than run into the next
-        while (labelSize > 7 && OIIO::ImageBufAlgo::text_size(cells[i].label, labelSize, font).width() > w - 10)
-            --labelSize;
-        if (!OIIO::ImageBufAlgo::render_text(sheet, cx + 6, cy + strip - 6, cells[i].label, labelSize, font,
-                                             textColor))
-            throw Error("contact sheet: cannot draw labels (" + sheet.geterror() +
-                        "); install fonts-dejavu-core");
+        while (labelSize > 7 && text.textWidth(cells[i].label, labelSize, font) > w - 10) --labelSize;
+        text.drawText(out, cx + 6, cy + strip - 6, cells[i].label, labelSize, font, textColor);
     }
-    Image8 out(spec.width, spec.height, 4);
-    sheet.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, out.pixels.data());
     return out;
 }
 

@@ -10,11 +10,11 @@
 #include <set>
 #include <system_error>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "io/image_backend.h"
+#include "io/png_codec.h"
 
 namespace wrinkle::io::gltf {
 
@@ -229,20 +229,23 @@ Image8 decodeImage(const Source& source, const tinygltf::Model& model, int image
     const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
     if (!png && !jpeg) source.fail(what + ": neither PNG nor JPEG data");
 
-    OIIO::Filesystem::IOMemReader memory(bytes.data(), bytes.size());
-    auto in = OIIO::ImageInput::open(png ? "memory.png" : "memory.jpg", nullptr, &memory);
-    if (!in) source.fail(what + ": cannot decode: " + oneLine(OIIO::geterror()));
-    const OIIO::ImageSpec& spec = in->spec();
     const ImageLimits& limits = source.limits.image;
-    if (spec.width < 1 || spec.height < 1 || spec.width > limits.maxSide || spec.height > limits.maxSide ||
-        (long long)spec.width * spec.height > limits.maxPixels || spec.nchannels < 1 || spec.nchannels > 4)
-        source.fail(what + ": " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + "x" +
-                    std::to_string(spec.nchannels) + " is beyond the texture limits (" +
-                    std::to_string(limits.maxSide) + " per side, " + std::to_string(limits.maxPixels) +
-                    " pixels, 1-4 channels)");
-    Image8 decoded(spec.width, spec.height, spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, decoded.pixels.data()))
-        source.fail(what + ": cannot decode its pixels: " + oneLine(in->geterror()));
+    Image8 decoded;
+    if (png) {
+        png::Decoded d;
+        std::string error;
+        if (!png::decode(bytes.data(), bytes.size(), limits, d, error)) source.fail(what + ": " + error);
+        decoded = Image8(d.width, d.height, d.channels);
+        for (std::size_t i = 0; i < decoded.pixels.size(); ++i)
+            decoded.pixels[i] = d.bits == 8 ? d.samples8[i] : std::uint8_t((d.samples16[i] + 128u) / 257u);
+    } else {
+        try {
+            decoded = imageBackend().decode8(bytes.data(), bytes.size(), "jpg", limits);
+        } catch (const Error& e) {
+            source.fail(what + ": " + e.what());
+        }
+    }
+    if (decoded.channels > 4) source.fail(what + ": " + std::to_string(decoded.channels) + " channels; 1-4 are read");
     if (decoded.channels == 4) return decoded;
     Image8 rgba(decoded.width, decoded.height, 4, 255);
     const bool gray = decoded.channels < 3;

@@ -55,7 +55,7 @@ bool replaceUnavailableBuffers(Source& source, Json& root, bool binary, bool has
 // Rewrites every float that holds an integer (1.0) as that integer. Returns whether anything changed.
 bool integralNumbersAsIntegers(Json& value);
 
-// Decodes an image kept encoded by readDocument into RGBA8 (OpenImageIO, from memory, limits checked
+// Decodes an image kept encoded by readDocument into RGBA8 (PNG by libpng, JPEG by OpenImageIO, from memory, limits checked
 // from the header before the pixels are allocated).
 Image8 decodeImage(const Source& source, const tinygltf::Model& model, int imageIndex);
 

@@ -1,71 +1,58 @@
-// Image files through OpenImageIO (see image_io.h). Every failure is one wrinkle::Error line that starts
-// with the file's path; sizes are checked from the header before a pixel buffer is allocated; writes go
-// to a temporary file in the same folder and are renamed into place only once complete.
+// Image files (see image_io.h): PNG through libpng (png_codec.h), every other format through the
+// OpenImageIO module (image_backend.h). Every failure is one wrinkle::Error line that starts with the
+// file's path; sizes are checked from the header before a pixel buffer is allocated; writes go to a
+// temporary file in the same folder and are renamed into place only once complete.
 #include "io/image_io.h"
 
 #include <atomic>
 #include <cctype>
-#include <memory>
+#include <cmath>
 #include <system_error>
 
-#include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
 #include "core/error.h"
+#include "io/image_backend.h"
+#include "io/png_codec.h"
 
 namespace wrinkle::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-// OIIO messages can span lines; ours are one line.
-std::string oneLine(std::string text) {
-    for (char& c : text)
-        if (c == '\n' || c == '\r') c = ' ';
-    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
-    return text.empty() ? "unknown OpenImageIO error" : text;
-}
-
 [[noreturn]] void fail(const fs::path& path, const std::string& what) { throw Error(path.string() + ": " + what); }
 
 std::string sizeText(long long w, long long h) { return std::to_string(w) + "x" + std::to_string(h); }
 
-void checkLimits(const fs::path& path, const OIIO::ImageSpec& spec, const ImageLimits& limits) {
-    const long long w = spec.width, h = spec.height;
-    if (w <= 0 || h <= 0) fail(path, "image has no pixels (" + sizeText(w, h) + ")");
-    if (spec.depth > 1) fail(path, "is a volume (depth " + std::to_string(spec.depth) + "); only 2D images are read");
-    if (w > limits.maxSide || h > limits.maxSide)
-        fail(path, "image is " + sizeText(w, h) + "; each side may be at most " + std::to_string(limits.maxSide));
-    if (w * h > limits.maxPixels)
-        fail(path, "image is " + sizeText(w, h) + " = " + std::to_string(w * h) + " pixels; at most " +
-                       std::to_string(limits.maxPixels) + " are read");
-    if (spec.nchannels < 1 || spec.nchannels > limits.maxChannels)
-        fail(path, "image has " + std::to_string(spec.nchannels) + " channels; 1 to " +
-                       std::to_string(limits.maxChannels) + " are read");
-}
-
-// Opens the file and reads its header: the limits are checked here, before anything is allocated.
-std::unique_ptr<OIIO::ImageInput> openChecked(const fs::path& path, const ImageLimits& limits) {
+// The checks every reader makes before it opens anything; true when the file is a PNG (by content).
+bool checkReadable(const fs::path& path) {
     std::error_code ec;
     if (!fs::exists(path, ec)) fail(path, "no such file");
     if (fs::is_directory(path, ec)) fail(path, "is a directory, not an image");
-    // Pixels are data: never (un)premultiply by alpha on the way in.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(path.string(), &config);
-    if (!in) fail(path, "cannot read as an image: " + oneLine(OIIO::geterror()));
-    checkLimits(path, in->spec(), limits);
-    return in;
+    return png::isPngFile(path);
 }
 
+png::Decoded decodePng(const fs::path& path, const ImageLimits& limits) {
+    png::Decoded decoded;
+    std::string error;
+    if (!png::decode(path, limits, decoded, error)) fail(path, error);
+    if (decoded.channels > limits.maxChannels)
+        fail(path, "image has " + std::to_string(decoded.channels) + " channels; 1 to " +
+                       std::to_string(limits.maxChannels) + " are read");
+    return decoded;
+}
+
+// Sample conversions as OpenImageIO makes them: integers scale to [0, 1] and back with rounding.
 template <typename T>
-Image<T> readAs(const fs::path& path, const ImageLimits& limits, OIIO::TypeDesc type) {
-    auto in = openChecked(path, limits);
-    const OIIO::ImageSpec& spec = in->spec();
-    Image<T> image(spec.width, spec.height, spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, type, image.pixels.data()))
-        fail(path, "cannot decode its pixels (corrupt or truncated?): " + oneLine(in->geterror()));
-    in->close();
+Image<T> convertPng(const png::Decoded& d) {
+    Image<T> image(d.width, d.height, d.channels);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        const float unit = d.bits == 16 ? float(d.samples16[i]) / 65535.0f : float(d.samples8[i]) / 255.0f;
+        if constexpr (std::is_same_v<T, float>) image.pixels[i] = unit;
+        else if constexpr (std::is_same_v<T, std::uint16_t>)
+            image.pixels[i] = d.bits == 16 ? d.samples16[i] : std::uint16_t(d.samples8[i] * 257);
+        else image.pixels[i] = d.bits == 8 ? d.samples8[i] : std::uint8_t(std::lround(unit * 255.0f));
+    }
     return image;
 }
 
@@ -104,14 +91,14 @@ class TemporaryFile {
     bool committed_ = false;
 };
 
-std::string lowerExtension(const fs::path& path) {
+bool isPngName(const fs::path& path) {
     std::string ext = path.extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
+    return ext == ".png";
 }
 
 template <typename T>
-void writeAs(const fs::path& path, const Image<T>& image, const WriteOptions& options, OIIO::TypeDesc type) {
+void checkWritable(const fs::path& path, const Image<T>& image) {
     if (image.width < 1 || image.height < 1 || image.channels < 1)
         fail(path, "refusing to write an empty image (" + sizeText(image.width, image.height) + "x" +
                        std::to_string(image.channels) + ")");
@@ -122,26 +109,21 @@ void writeAs(const fs::path& path, const Image<T>& image, const WriteOptions& op
     if (fs::is_directory(path, ec)) fail(path, "is a directory; give a file name");
     fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
     if (!fs::is_directory(folder, ec)) fail(path, "folder " + folder.string() + " does not exist");
+}
 
-    auto out = OIIO::ImageOutput::create(path.string());
-    if (!out) fail(path, "no image format writes '" + path.extension().string() + "' files: " + oneLine(OIIO::geterror()));
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
-    const std::string ext = lowerExtension(path);
-    if (ext == ".png") spec.attribute("png:compressionLevel", options.pngCompression);
-    if (ext == ".tif" || ext == ".tiff") spec.attribute("compression", options.tiffCompression);
-    if (ext == ".exr") spec.attribute("compression", options.exrCompression);
-    spec.attribute("oiio:UnassociatedAlpha", 1); // the bytes given are the bytes stored, alpha or not
-    for (const auto& [key, value] : options.metadata) spec.attribute(key, value);
-
+// `writeOther(file)` writes every format but 8/16-bit PNG with at most 4 channels.
+template <typename T, typename WriteOther>
+void writeAtomically(const fs::path& path, const Image<T>& image, const WriteOptions& options, WriteOther writeOther) {
+    checkWritable(path, image);
     TemporaryFile temporary(temporaryBeside(path));
-    if (!out->open(temporary.path().string(), spec))
-        fail(path, "cannot create the file: " + oneLine(out->geterror()));
-    bool written = out->write_image(type, image.pixels.data());
-    std::string writeError = written ? "" : oneLine(out->geterror());
-    bool closed = out->close();
-    if (!written) fail(path, "cannot write its pixels: " + writeError);
-    if (!closed) fail(path, "cannot finish the file: " + oneLine(out->geterror()));
-    out.reset();
+    if (!std::is_same_v<T, float> && isPngName(path) && image.channels <= 4) {
+        std::string error;
+        if (!png::write(temporary.path(), image.width, image.height, image.channels, int(sizeof(T) * 8),
+                        image.pixels.data(), options.pngCompression, options.metadata, error))
+            fail(path, error);
+    } else {
+        writeOther(temporary.path());
+    }
     temporary.commitTo(path);
 }
 
@@ -161,43 +143,43 @@ std::string ImageInfo::find(const std::string& key) const {
 }
 
 ImageInfo readImageInfo(const fs::path& path, const ImageLimits& limits) {
-    auto in = openChecked(path, limits);
-    const OIIO::ImageSpec& spec = in->spec();
+    if (!checkReadable(path)) return imageBackend().readInfo(path, limits);
+    png::Decoded header;
+    std::string error;
+    if (!png::readHeader(path, limits, header, error)) fail(path, error);
     ImageInfo info;
-    info.width = spec.width;
-    info.height = spec.height;
-    info.channels = spec.nchannels;
-    info.formatName = in->format_name();
-    OIIO::TypeDesc format = spec.format;
-    info.pixelType = format == OIIO::TypeDesc::UINT8    ? PixelType::UInt8
-                     : format == OIIO::TypeDesc::UINT16 ? PixelType::UInt16
-                                                        : PixelType::Float;
-    info.bitsPerSample = spec.get_int_attribute("oiio:BitsPerSample", int(format.size() * 8));
-    for (const auto& attribute : spec.extra_attribs)
-        if (attribute.type() == OIIO::TypeString)
-            info.metadata.emplace_back(attribute.name().string(), attribute.get_string());
-    in->close();
+    info.width = header.width;
+    info.height = header.height;
+    info.channels = header.channels;
+    info.pixelType = header.bits == 16 ? PixelType::UInt16 : PixelType::UInt8;
+    info.bitsPerSample = header.bits;
+    info.formatName = "png";
+    info.metadata = std::move(header.text);
     return info;
 }
 
 ImageF readImageFloat(const fs::path& path, const ImageLimits& limits) {
-    return readAs<float>(path, limits, OIIO::TypeDesc::FLOAT);
+    if (checkReadable(path)) return convertPng<float>(decodePng(path, limits));
+    return imageBackend().readFloat(path, limits);
 }
 Image8 readImage8(const fs::path& path, const ImageLimits& limits) {
-    return readAs<std::uint8_t>(path, limits, OIIO::TypeDesc::UINT8);
+    if (checkReadable(path)) return convertPng<std::uint8_t>(decodePng(path, limits));
+    return imageBackend().read8(path, limits);
 }
 Image16 readImage16(const fs::path& path, const ImageLimits& limits) {
-    return readAs<std::uint16_t>(path, limits, OIIO::TypeDesc::UINT16);
+    if (checkReadable(path)) return convertPng<std::uint16_t>(decodePng(path, limits));
+    return imageBackend().read16(path, limits);
 }
 
 void writeImage(const fs::path& path, const Image8& image, const WriteOptions& options) {
-    writeAs(path, image, options, OIIO::TypeDesc::UINT8);
+    writeAtomically(path, image, options, [&](const fs::path& file) { imageBackend().write8(file, path, image, options); });
 }
 void writeImage(const fs::path& path, const Image16& image, const WriteOptions& options) {
-    writeAs(path, image, options, OIIO::TypeDesc::UINT16);
+    writeAtomically(path, image, options, [&](const fs::path& file) { imageBackend().write16(file, path, image, options); });
 }
 void writeImage(const fs::path& path, const ImageF& image, const WriteOptions& options) {
-    writeAs(path, image, options, OIIO::TypeDesc::FLOAT);
+    writeAtomically(path, image, options,
+                    [&](const fs::path& file) { imageBackend().writeFloat(file, path, image, options); });
 }
 
 } // namespace wrinkle::io

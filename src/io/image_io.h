@@ -1,4 +1,5 @@
-// Image files through OpenImageIO: read any format OIIO knows, write by extension, atomically.
+// Image files: PNG through libpng, every other format OpenImageIO knows through its module (loaded only
+// when needed); read any of them, write by extension, atomically.
 #pragma once
 
 #include <filesystem>

@@ -140,6 +140,15 @@ TEST(Install, TheInstalledBinaryWorksFromAnyFolder) {
                       " render --mode bump --size 32x32 -o " + (dir / "installed.png").string();
     EXPECT_EQ(runCommand(cmd, &out), 0) << out;
     EXPECT_TRUE(std::filesystem::exists(dir / "installed.png"));
+    // The contact sheet's labels need the OpenImageIO module, installed beside the binary's prefix.
+    bool moduleInstalled = false;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir / "prefix"))
+        moduleInstalled = moduleInstalled || entry.path().filename() == "libwrinkle_oiio.so";
+    EXPECT_TRUE(moduleInstalled);
+    std::string sheet = "cd / && env -u WRINKLE_SHADER_DIR " + (dir / "prefix" / "bin" / "wrinkle").string() +
+                        " render --all-modes --size 24x24 -o " + (dir / "sheet.png").string();
+    EXPECT_EQ(runCommand(sheet, &out), 0) << out;
+    EXPECT_TRUE(std::filesystem::exists(dir / "sheet.png"));
 }
 
 } // namespace wrinkle::test

@@ -1,0 +1,42 @@
+// PNG through libpng directly (PNG 1.2 / ISO 15948): the format every render, test and normal map of
+// wrinkle writes, so it must not pay for loading OpenImageIO's 261 shared libraries (0.3 s per process).
+// Internal to src/io: image_io.cpp picks this for .png files and OpenImageIO for everything else.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/image.h"
+#include "io/image_io.h"
+
+namespace wrinkle::io::png {
+
+bool hasPngSignature(const unsigned char* bytes, std::size_t size);
+bool isPngFile(const std::filesystem::path& path); // by content, not by name
+
+// The decoded file in its own depth: 8 or 16 bits, 1-4 channels (palettes and 1/2/4-bit grey expanded
+// to 8 bits, tRNS to an alpha channel), no gamma or alpha arithmetic. Limits are checked from the header
+// before the pixels are allocated. Errors are one line, without the file name (the caller adds it).
+struct Decoded {
+    int width = 0, height = 0, channels = 0, bits = 8;
+    std::vector<std::uint8_t> samples8;   // bits == 8
+    std::vector<std::uint16_t> samples16; // bits == 16, host byte order
+    std::vector<std::pair<std::string, std::string>> text; // tEXt / zTXt / iTXt chunks
+};
+bool decode(const std::filesystem::path& path, const ImageLimits& limits, Decoded& out, std::string& error);
+// The header and the text chunks before the pixels only (samples left empty).
+bool readHeader(const std::filesystem::path& path, const ImageLimits& limits, Decoded& out, std::string& error);
+bool decode(const unsigned char* bytes, std::size_t size, const ImageLimits& limits, Decoded& out,
+            std::string& error);
+
+// Writes 8- or 16-bit samples (channels 1-4: grey, grey+alpha, RGB, RGBA) and tEXt chunks. The rows are
+// SUB-filtered and deflated (zlib `compressionLevel`; run-length matching at level 1) in one band per core, the bands
+// joined into one zlib stream as pigz does: deflate dominates writing a big normal map.
+bool write(const std::filesystem::path& path, int width, int height, int channels, int bits, const void* samples,
+           int compressionLevel, const std::vector<std::pair<std::string, std::string>>& text, std::string& error);
+
+} // namespace wrinkle::io::png

@@ -1,0 +1,135 @@
+// A PNG encoder (PNG spec 2nd ed. §5 datastream, §9 filter type 1 "Sub", §10 zlib) that deflates row
+// bands in parallel: each band is a raw deflate stream ended by a sync flush (the last by a finish), so
+// the concatenation is one valid zlib stream; the Adler-32 of the whole is combined from the bands'.
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <thread>
+
+#include <zlib.h>
+
+#include "io/png_codec.h"
+
+namespace wrinkle::io::png {
+namespace {
+
+void put32(std::vector<unsigned char>& out, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<unsigned char>(v >> shift));
+}
+
+void chunk(std::vector<unsigned char>& out, const char type[4], const unsigned char* data, std::size_t size) {
+    put32(out, std::uint32_t(size));
+    const std::size_t start = out.size();
+    out.insert(out.end(), type, type + 4);
+    out.insert(out.end(), data, data + size);
+    put32(out, std::uint32_t(crc32(0, out.data() + start, uInt(size + 4))));
+}
+
+struct Band {
+    int firstRow = 0, rows = 0;
+    bool last = false;
+    std::vector<unsigned char> deflated;
+    uLong adler = 1;
+    uLong filteredSize = 0;
+    bool ok = false;
+};
+
+// Filters the band's rows (type byte + Sub differences, big-endian samples) and deflates them.
+void encodeBand(Band& band, int width, int channels, int bits, const unsigned char* samples, int level) {
+    const std::size_t bytesPerPixel = std::size_t(channels) * std::size_t(bits / 8);
+    const std::size_t rowBytes = std::size_t(width) * bytesPerPixel;
+    std::vector<unsigned char> row(rowBytes), filtered(rowBytes + 1);
+    z_stream z{};
+    // Level 1 asks for speed: run-length matching only, twice as fast as level 1's hash chains on noisy
+    // normal maps; any higher level asks for size.
+    if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, level <= 1 ? Z_RLE : Z_DEFAULT_STRATEGY) != Z_OK) return;
+    band.deflated.resize(deflateBound(&z, uLong(band.rows) * uLong(rowBytes + 1)) + 64);
+    z.next_out = band.deflated.data();
+    z.avail_out = uInt(band.deflated.size());
+    bool ok = true;
+    for (int y = band.firstRow; y < band.firstRow + band.rows && ok; ++y) {
+        const unsigned char* source = samples + std::size_t(y) * rowBytes;
+        if (bits == 16) // host order (little-endian) to PNG's big-endian
+            for (std::size_t i = 0; i < rowBytes; i += 2) row[i] = source[i + 1], row[i + 1] = source[i];
+        else std::memcpy(row.data(), source, rowBytes);
+        filtered[0] = 1; // Sub
+        for (std::size_t i = 0; i < rowBytes; ++i)
+            filtered[i + 1] = static_cast<unsigned char>(row[i] - (i >= bytesPerPixel ? row[i - bytesPerPixel] : 0));
+        band.adler = adler32(band.adler, filtered.data(), uInt(filtered.size()));
+        band.filteredSize += uLong(filtered.size());
+        z.next_in = filtered.data();
+        z.avail_in = uInt(filtered.size());
+        const bool end = y + 1 == band.firstRow + band.rows;
+        const int flush = end ? (band.last ? Z_FINISH : Z_SYNC_FLUSH) : Z_NO_FLUSH;
+        int status = deflate(&z, flush);
+        ok = z.avail_in == 0 && (status == Z_OK || status == Z_STREAM_END || status == Z_BUF_ERROR);
+        if (end && band.last) ok = ok && status == Z_STREAM_END;
+    }
+    band.deflated.resize(band.deflated.size() - z.avail_out);
+    deflateEnd(&z);
+    band.ok = ok;
+}
+
+} // namespace
+
+bool write(const std::filesystem::path& path, int width, int height, int channels, int bits, const void* samples,
+           int compressionLevel, const std::vector<std::pair<std::string, std::string>>& text, std::string& error) {
+    if (channels < 1 || channels > 4 || (bits != 8 && bits != 16))
+        return error = "PNG holds 1-4 channels of 8 or 16 bits", false;
+    const int level = std::clamp(compressionLevel, 0, 9);
+    const int threads = std::clamp(int(std::thread::hardware_concurrency()), 1, std::max(1, height / 64));
+    std::vector<Band> bands(static_cast<std::size_t>(threads));
+    for (int i = 0; i < threads; ++i) {
+        bands[std::size_t(i)].firstRow = height * i / threads;
+        bands[std::size_t(i)].rows = height * (i + 1) / threads - height * i / threads;
+        bands[std::size_t(i)].last = i + 1 == threads;
+    }
+    const auto* bytes = static_cast<const unsigned char*>(samples);
+    {
+        std::vector<std::jthread> workers;
+        for (std::size_t i = 1; i < bands.size(); ++i)
+            workers.emplace_back([&, i] { encodeBand(bands[i], width, channels, bits, bytes, level); });
+        encodeBand(bands[0], width, channels, bits, bytes, level);
+    }
+    std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    std::vector<unsigned char> header;
+    put32(header, std::uint32_t(width));
+    put32(header, std::uint32_t(height));
+    static const unsigned char colourTypes[] = {0, 4, 2, 6}; // grey, grey+alpha, RGB, RGBA
+    header.insert(header.end(), {static_cast<unsigned char>(bits), colourTypes[channels - 1], 0, 0, 0});
+    chunk(out, "IHDR", header.data(), header.size());
+    for (const auto& [key, value] : text) {
+        if (key.empty() || key.size() > 79) return error = "metadata key '" + key + "' is not 1-79 characters", false;
+        std::vector<unsigned char> body(key.begin(), key.end());
+        body.push_back(0);
+        body.insert(body.end(), value.begin(), value.end());
+        chunk(out, "tEXt", body.data(), body.size());
+    }
+    std::vector<unsigned char> zlibHeader = {0x78, 0x01};
+    uLong adler = 1;
+    for (const Band& band : bands) {
+        if (!band.ok) return error = "cannot compress the pixels (out of memory?)", false;
+        adler = adler32_combine(adler, band.adler, z_off_t(band.filteredSize));
+    }
+    // IDAT chunks: the zlib header, each band's deflate output, the Adler-32 (chunk boundaries are free).
+    chunk(out, "IDAT", zlibHeader.data(), zlibHeader.size());
+    std::FILE* file = std::fopen(path.c_str(), "wb");
+    if (!file) return error = "cannot create the file", false;
+    bool ok = std::fwrite(out.data(), 1, out.size(), file) == out.size();
+    for (const Band& band : bands) {
+        std::vector<unsigned char> idat;
+        idat.reserve(band.deflated.size() + 12);
+        chunk(idat, "IDAT", band.deflated.data(), band.deflated.size());
+        ok = ok && std::fwrite(idat.data(), 1, idat.size(), file) == idat.size();
+    }
+    std::vector<unsigned char> tail, checksum;
+    put32(checksum, std::uint32_t(adler));
+    chunk(tail, "IDAT", checksum.data(), checksum.size());
+    chunk(tail, "IEND", nullptr, 0);
+    ok = ok && std::fwrite(tail.data(), 1, tail.size(), file) == tail.size();
+    ok = std::fclose(file) == 0 && ok;
+    if (!ok) return error = "cannot write the file (disk full?)", false;
+    return true;
+}
+
+} // namespace wrinkle::io::png
