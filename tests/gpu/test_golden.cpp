@@ -82,6 +82,7 @@ TEST_P(Golden, MatchesItsGoldenAndItsTwinDoesNot) {
     ASSERT_TRUE(std::filesystem::exists(goldenPath)) << "missing golden " << goldenPath
                                                      << " (scripts/update_goldens.sh makes it)";
     Image8 golden = io::readImage8(goldenPath);
+    EXPECT_EQ(renderCase(c.renderArgs).pixels, actual.pixels) << c.name << ": rendered twice, not byte-identical";
     auto m = compare::compareImages(golden, actual);
     bool pass = m.meanAbs <= c.maxMean && m.maxAbs <= c.maxAbs;
     std::printf("%s: %s\n", c.name.c_str(), compare::describe(m).c_str());
