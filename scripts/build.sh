@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Configures and builds one CMake preset (default: release). Usage: scripts/build.sh [release|debug|asan|ci]
+# Configures and builds one CMake preset (default: release); further arguments go to `cmake --build`.
+# Usage: scripts/build.sh [release|debug|asan|ci] [--target NAME ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-release}"
+shift || true
 cmake --preset "$preset" >/dev/null
-cmake --build --preset "$preset" -j "$(nproc)"
+cmake --build --preset "$preset" -j "$(nproc)" "$@"

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-scripts/build.sh release
+scripts/build.sh release --target wrinkle wrinkle_oiio # the tests are scripts/test.sh's
 source scripts/env.sh
 out="${1:-out/demo}"
 mkdir -p "$out"
