@@ -13,6 +13,7 @@
 #include "app/scene_builder.h"
 #include "core/error.h"
 #include "gpu/gpu_timer.h"
+#include "io/atomic_file.h"
 #include "gpu/render_target.h"
 
 namespace wrinkle::app {
@@ -140,10 +141,9 @@ int runBench(const std::vector<std::string>& argv) {
                  << ", \"ratio_to_flat\": " << r.median / floor << ", \"fragments\": " << r.fragments << "}";
         }
         json << "]}\n";
-        std::filesystem::path out(*path), tmp = out;
-        tmp += ".tmp";
-        std::ofstream(tmp) << json.str();
-        std::filesystem::rename(tmp, out);
+        io::TemporaryFile file(*path);
+        std::ofstream(file.path()) << json.str();
+        file.commit();
     }
     if (session.validationMessages() > 0) return 1;
     return 0;

@@ -44,10 +44,8 @@ render::SceneObject objectFor(const io::GltfScene& gltf, const io::GltfDraw& dra
     return object;
 }
 
-Camera sceneCamera(const Args& args, const io::GltfScene& gltf, float aspect) {
-    Camera like;
-    like.fovYDegrees = args.getFloat("fov", 40.0f);
-    Camera camera = frameBounds(like, gltf.boundsMin, gltf.boundsMax, aspect);
+// The file's camera N (--camera), else one framing the bounds, moved by --eye / --target when given.
+Camera sceneCamera(const Args& args, const io::GltfScene& gltf, float aspect, glm::vec3 centre, float radius) {
     if (auto index = args.get("camera")) {
         int i = args.getInt("camera", 0, 0, 1 << 20);
         if (std::size_t(i) >= gltf.cameras.size())
@@ -55,20 +53,19 @@ Camera sceneCamera(const Args& args, const io::GltfScene& gltf, float aspect) {
                              std::to_string(gltf.cameras.size()) + " cameras");
         const io::GltfCamera& c = gltf.cameras[std::size_t(i)];
         if (!c.problem.empty()) throw Error(gltf.path.string() + ": " + c.problem);
+        Camera camera;
         camera.eye = c.eye, camera.target = c.target, camera.up = c.up;
         camera.fovYDegrees = c.yFovDegrees;
+        fitClipPlanes(camera, centre, radius);
         camera.nearZ = c.nearZ;
         if (c.farZ > 0.0f) camera.farZ = c.farZ;
         return camera;
     }
-    if (args.has("eye")) { // the user's eye; target, near and far still from the bounds
-        camera.eye = args.getVec3("eye", camera.eye);
-        camera.target = args.getVec3("target", camera.target);
-        float radius = glm::length(gltf.boundsMax - gltf.boundsMin) * 0.5f;
-        float distance = glm::length(camera.eye - camera.target);
-        camera.nearZ = std::max(distance - radius * 1.5f, distance * 1e-3f);
-        camera.farZ = distance + radius * 2.0f;
-    }
+    Camera like;
+    like.fovYDegrees = fieldOfViewFlag(args); // framing depends on it
+    Camera camera = frameBounds(like, gltf.boundsMin, gltf.boundsMax, aspect);
+    applyCameraFlags(args, camera); // the user's eye and target, if any, over the framed ones
+    fitClipPlanes(camera, centre, radius);
     return camera;
 }
 
@@ -86,9 +83,9 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
     if (gltf.draws.empty()) throw Error(path.string() + ": the scene draws nothing (no mesh is placed by its nodes)");
 
     render::Scene scene;
-    scene.camera = sceneCamera(args, gltf, aspect);
     glm::vec3 centre = (gltf.boundsMin + gltf.boundsMax) * 0.5f;
     float radius = std::max(glm::length(gltf.boundsMax - gltf.boundsMin) * 0.5f, 1e-4f);
+    scene.camera = sceneCamera(args, gltf, aspect, centre, radius);
     applyLightFlags(args, scene, centre + radius * glm::vec3(3.0f, 4.0f, 5.0f));
 
     Material blinnPhong = materialFlags(args);

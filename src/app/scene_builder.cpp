@@ -112,6 +112,15 @@ void applyLightFlags(const Args& args, render::Scene& scene, glm::vec3 defaultLi
     scene.ambient = glm::vec3(clampedFloat(args, "ambient", 0.03f, 0.0f, 1e6f));
 }
 
+float fieldOfViewFlag(const Args& args) { return clampedFloat(args, "fov", 40.0f, 1.0f, 170.0f); }
+
+void applyCameraFlags(const Args& args, Camera& camera) {
+    camera.fovYDegrees = fieldOfViewFlag(args);
+    camera.eye = args.getVec3("eye", camera.eye);
+    camera.target = args.getVec3("target", camera.target);
+    if (glm::length(camera.eye - camera.target) < 1e-4f) throw UsageError("--eye and --target must differ");
+}
+
 Material materialFlags(const Args& args) {
     Material material;
     material.baseColor = args.getVec3("base-color", {0.8f, 0.3f, 0.2f});
@@ -147,11 +156,9 @@ render::Scene buildScene(const Args& args, bool textured, float aspect) {
     int tessellation = args.getInt("tessellation", 64, 3, 2048);
 
     render::Scene scene;
-    scene.camera.eye = args.getVec3("eye", {0.0f, 0.8f, 3.2f});
-    scene.camera.target = args.getVec3("target", {0.0f, 0.0f, 0.0f});
-    if (glm::length(scene.camera.eye - scene.camera.target) < 1e-4f)
-        throw UsageError("--eye and --target must differ");
-    scene.camera.fovYDegrees = clampedFloat(args, "fov", 40.0f, 1.0f, 170.0f);
+    scene.camera.eye = {0.0f, 0.8f, 3.2f};
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    applyCameraFlags(args, scene.camera);
     applyLightFlags(args, scene, {3.0f, 4.0f, 5.0f});
 
     render::SceneObject object;

@@ -23,6 +23,9 @@ render::Scene buildScene(const Args& args, bool textured, float aspect = 1.0f);
 
 // The pieces buildScene assembles, shared with the glTF scene.
 void applyLightFlags(const Args& args, render::Scene& scene, glm::vec3 defaultLight);
+// --fov, checked; and with it --eye and --target, the camera's own as defaults (eye == target refused).
+float fieldOfViewFlag(const Args& args);
+void applyCameraFlags(const Args& args, Camera& camera);
 Material materialFlags(const Args& args);          // --base-color, --metallic, --roughness, ...
 render::MaterialMaps textureFileFlags(const Args& args); // --albedo, --normal, --height and their scales
 

@@ -45,9 +45,14 @@ Camera frameBounds(const Camera& like, glm::vec3 lo, glm::vec3 hi, float aspect,
     float distance = radius / std::sin(std::min(halfX, halfY)) * 1.05f;
     camera.target = centre;
     camera.eye = centre + glm::normalize(direction) * distance;
+    fitClipPlanes(camera, centre, radius);
+    return camera;
+}
+
+void fitClipPlanes(Camera& camera, glm::vec3 centre, float radius) {
+    float distance = glm::length(camera.eye - centre);
     camera.nearZ = std::max(distance - radius * 1.5f, distance * 1e-3f);
     camera.farZ = distance + radius * 2.0f;
-    return camera;
 }
 
 } // namespace wrinkle

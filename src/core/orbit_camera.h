@@ -16,6 +16,9 @@ void orbit(Camera& camera, float yaw, float pitch);
 void pan(Camera& camera, float dx, float dy);
 // Multiplies the eye's distance to the target by `factor` (> 0), within [1e-3, 1e4].
 void zoom(Camera& camera, float factor);
+// Near and far planes that hold a sphere (centre, radius) seen from the camera's eye, near kept above
+// 1/1000 of the distance so depth precision survives.
+void fitClipPlanes(Camera& camera, glm::vec3 centre, float radius);
 // A camera looking at the centre of the box [lo, hi] from `direction`, far enough that the bounding
 // sphere fits the vertical and horizontal field of view.
 Camera frameBounds(const Camera& like, glm::vec3 lo, glm::vec3 hi, float aspect,

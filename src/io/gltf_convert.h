@@ -43,6 +43,11 @@ std::vector<GltfMaterial> convertMaterials(const Source& source, const tinygltf:
                                            const std::vector<bool>& drawn, const GltfLoadOptions& options,
                                            ImageCache& images, std::vector<std::string>& warnings);
 
+// The scene a document read by readDocument draws: loadGltf() is readDocument + this, and `wrinkle
+// tangents` calls the two itself so that it can write the same document back without reading it twice.
+GltfScene sceneFromDocument(const Source& source, const tinygltf::Model& model, const GltfLoadOptions& options,
+                            std::vector<std::string> warnings);
+
 // Throws unless every value is finite: node transforms, factors and camera parameters.
 void requireFinite(const Source& source, const std::vector<double>& values, const std::string& what);
 

@@ -225,9 +225,8 @@ Image8 decodeImage(const Source& source, const tinygltf::Model& model, int image
     if (!image.uri.empty()) what += " (" + image.uri + ")";
     if (bytes.empty()) source.fail(what + ": no data (file missing or unreadable)");
     // glTF core allows PNG and JPEG; telling them apart by content also catches a wrong mimeType.
-    const bool png = bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0;
-    const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
-    if (!png && !jpeg) source.fail(what + ": neither PNG nor JPEG data");
+    const bool png = png::hasPngSignature(bytes.data(), bytes.size());
+    if (!png && !png::hasJpegSignature(bytes.data(), bytes.size())) source.fail(what + ": neither PNG nor JPEG data");
 
     const ImageLimits& limits = source.limits.image;
     Image8 decoded;
@@ -235,9 +234,7 @@ Image8 decodeImage(const Source& source, const tinygltf::Model& model, int image
         png::Decoded d;
         std::string error;
         if (!png::decode(bytes.data(), bytes.size(), limits, d, error)) source.fail(what + ": " + error);
-        decoded = Image8(d.width, d.height, d.channels);
-        for (std::size_t i = 0; i < decoded.pixels.size(); ++i)
-            decoded.pixels[i] = d.bits == 8 ? d.samples8[i] : std::uint8_t((d.samples16[i] + 128u) / 257u);
+        decoded = png::toImage<std::uint8_t>(d);
     } else {
         try {
             decoded = imageBackend().decode8(bytes.data(), bytes.size(), "jpg", limits);

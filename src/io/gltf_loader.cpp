@@ -238,9 +238,16 @@ void computeBounds(GltfScene& scene) {
 
 GltfScene loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options) {
     Source source{path, options.limits};
+    std::vector<std::string> warnings;
+    tinygltf::Model model = gltf::readDocument(source, warnings);
+    return gltf::sceneFromDocument(source, model, options, std::move(warnings));
+}
+
+GltfScene gltf::sceneFromDocument(const Source& source, const tinygltf::Model& model, const GltfLoadOptions& options,
+                                  std::vector<std::string> warnings) {
     GltfScene scene;
-    scene.path = path;
-    tinygltf::Model model = gltf::readDocument(source, scene.warnings);
+    scene.path = source.path;
+    scene.warnings = std::move(warnings);
 
     SceneWalker walker(source, model, options, scene);
     refuseLoops(source, model);

@@ -3,8 +3,6 @@
 // buffer; §4.4 GLB's single BIN chunk; §3.8 images stored in buffer views).
 #include "io/gltf_writer.h"
 
-#include <unistd.h>
-
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -13,7 +11,10 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/gltf_convert.h"
 #include "io/gltf_document.h"
+#include "io/png_codec.h"
 
 namespace wrinkle::io {
 
@@ -113,8 +114,8 @@ void embedImages(tinygltf::Model& model, BufferAppender& appender, std::vector<s
         tinygltf::Image& image = model.images[i];
         if (image.bufferView >= 0 || image.uri.empty()) continue;
         const std::vector<unsigned char>& bytes = image.image;
-        const bool png = bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0;
-        const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
+        const bool png = png::hasPngSignature(bytes.data(), bytes.size());
+        const bool jpeg = png::hasJpegSignature(bytes.data(), bytes.size());
         if (!png && !jpeg) {
             warnings.push_back("image " + std::to_string(i) + " (" + image.uri.substr(0, 64) +
                                ") is neither PNG nor JPEG data: its uri is kept as it is");
@@ -197,24 +198,16 @@ void dropOrphanWeights(tinygltf::Model& model) {
 }
 
 void writeAtomically(const Source& out, const tinygltf::Model& model, bool binary) {
-    const fs::path& output = out.path;
-    const fs::path temporary =
-        output.parent_path() / ("." + output.filename().string() + ".tmp-" + std::to_string(::getpid()));
-    bool ok = false;
+    TemporaryFile temporary(out.path);
     {
-        std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-        if (!stream) out.fail("cannot create the temporary file " + temporary.string());
+        std::ofstream stream(temporary.path(), std::ios::binary | std::ios::trunc);
+        if (!stream) out.fail("cannot create the temporary file " + temporary.path().string());
         tinygltf::TinyGLTF writer;
-        ok = writer.WriteGltfSceneToStream(&model, stream, /*prettyPrint=*/!binary, binary);
+        bool ok = writer.WriteGltfSceneToStream(&model, stream, /*prettyPrint=*/!binary, binary);
         stream.flush();
-        ok = ok && bool(stream);
+        if (!ok || !stream) out.fail("writing failed (disk full?)");
     }
-    std::error_code ec;
-    if (ok) fs::rename(temporary, output, ec);
-    if (!ok || ec) {
-        fs::remove(temporary, ec);
-        out.fail(ok ? "cannot rename the temporary file into place" : "writing failed (disk full?)");
-    }
+    temporary.commit();
 }
 
 } // namespace
@@ -230,11 +223,11 @@ TangentRewriteReport writeGltfWithTangents(const fs::path& input, const fs::path
     GltfLoadOptions options;
     options.regenerateTangents = true;
     options.decodeTextures = false;
-    const GltfScene scene = loadGltf(input, options); // checks everything that is drawn
-    report.warnings = scene.warnings;
     Source source{input, options.limits};
-    std::vector<std::string> ignored; // the same warnings loadGltf already gave
-    tinygltf::Model model = gltf::readDocument(source, ignored);
+    std::vector<std::string> warnings;
+    tinygltf::Model model = gltf::readDocument(source, warnings);
+    const GltfScene scene = gltf::sceneFromDocument(source, model, options, std::move(warnings)); // checks what is drawn
+    report.warnings = scene.warnings;
 
     mergeBuffers(source, model);
     BufferAppender appender(model);

@@ -4,14 +4,13 @@
 // temporary file in the same folder and are renamed into place only once complete.
 #include "io/image_io.h"
 
-#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <system_error>
 
-#include <unistd.h>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/image_backend.h"
 #include "io/png_codec.h"
 
@@ -42,55 +41,6 @@ png::Decoded decodePng(const fs::path& path, const ImageLimits& limits) {
     return decoded;
 }
 
-// Sample conversions as OpenImageIO makes them: integers scale to [0, 1] and back with rounding.
-template <typename T>
-Image<T> convertPng(const png::Decoded& d) {
-    Image<T> image(d.width, d.height, d.channels);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-        const float unit = d.bits == 16 ? float(d.samples16[i]) / 65535.0f : float(d.samples8[i]) / 255.0f;
-        if constexpr (std::is_same_v<T, float>) image.pixels[i] = unit;
-        else if constexpr (std::is_same_v<T, std::uint16_t>)
-            image.pixels[i] = d.bits == 16 ? d.samples16[i] : std::uint16_t(d.samples8[i] * 257);
-        else image.pixels[i] = d.bits == 8 ? d.samples8[i] : std::uint8_t(std::lround(unit * 255.0f));
-    }
-    return image;
-}
-
-// A name beside `path`, hidden, unique to this process and call, ending in the same extension (some
-// writers look at it).
-fs::path temporaryBeside(const fs::path& path) {
-    static std::atomic<unsigned> counter{0};
-    std::string name = ".";
-    name.append(path.stem().string()).append(".tmp-").append(std::to_string(::getpid()));
-    name.append("-").append(std::to_string(counter++)).append(path.extension().string());
-    return path.parent_path() / name;
-}
-
-// Removes the temporary file unless the write got as far as renaming it.
-class TemporaryFile {
-  public:
-    explicit TemporaryFile(fs::path path) : path_(std::move(path)) {}
-    TemporaryFile(const TemporaryFile&) = delete;
-    TemporaryFile& operator=(const TemporaryFile&) = delete;
-    ~TemporaryFile() {
-        if (!committed_) {
-            std::error_code ignored;
-            fs::remove(path_, ignored);
-        }
-    }
-    const fs::path& path() const { return path_; }
-    void commitTo(const fs::path& target) {
-        std::error_code ec;
-        fs::rename(path_, target, ec);
-        if (ec) fail(target, "cannot move the finished file into place: " + ec.message());
-        committed_ = true;
-    }
-
-  private:
-    fs::path path_;
-    bool committed_ = false;
-};
-
 bool isPngName(const fs::path& path) {
     std::string ext = path.extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -115,7 +65,7 @@ void checkWritable(const fs::path& path, const Image<T>& image) {
 template <typename T, typename WriteOther>
 void writeAtomically(const fs::path& path, const Image<T>& image, const WriteOptions& options, WriteOther writeOther) {
     checkWritable(path, image);
-    TemporaryFile temporary(temporaryBeside(path));
+    TemporaryFile temporary(path);
     if (!std::is_same_v<T, float> && isPngName(path) && image.channels <= 4) {
         std::string error;
         if (!png::write(temporary.path(), image.width, image.height, image.channels, int(sizeof(T) * 8),
@@ -124,7 +74,7 @@ void writeAtomically(const fs::path& path, const Image<T>& image, const WriteOpt
     } else {
         writeOther(temporary.path());
     }
-    temporary.commitTo(path);
+    temporary.commit();
 }
 
 } // namespace
@@ -159,15 +109,15 @@ ImageInfo readImageInfo(const fs::path& path, const ImageLimits& limits) {
 }
 
 ImageF readImageFloat(const fs::path& path, const ImageLimits& limits) {
-    if (checkReadable(path)) return convertPng<float>(decodePng(path, limits));
+    if (checkReadable(path)) return png::toImage<float>(decodePng(path, limits));
     return imageBackend().readFloat(path, limits);
 }
 Image8 readImage8(const fs::path& path, const ImageLimits& limits) {
-    if (checkReadable(path)) return convertPng<std::uint8_t>(decodePng(path, limits));
+    if (checkReadable(path)) return png::toImage<std::uint8_t>(decodePng(path, limits));
     return imageBackend().read8(path, limits);
 }
 Image16 readImage16(const fs::path& path, const ImageLimits& limits) {
-    if (checkReadable(path)) return convertPng<std::uint16_t>(decodePng(path, limits));
+    if (checkReadable(path)) return png::toImage<std::uint16_t>(decodePng(path, limits));
     return imageBackend().read16(path, limits);
 }
 

@@ -137,6 +137,10 @@ bool hasPngSignature(const unsigned char* bytes, std::size_t size) {
     return size >= 8 && png_sig_cmp(bytes, 0, 8) == 0;
 }
 
+bool hasJpegSignature(const unsigned char* bytes, std::size_t size) {
+    return size >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
+}
+
 bool isPngFile(const std::filesystem::path& path) {
     unsigned char signature[8] = {0};
     FILE* file = std::fopen(path.c_str(), "rb");

@@ -3,10 +3,12 @@
 // Internal to src/io: image_io.cpp picks this for .png files and OpenImageIO for everything else.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -16,6 +18,7 @@
 namespace wrinkle::io::png {
 
 bool hasPngSignature(const unsigned char* bytes, std::size_t size);
+bool hasJpegSignature(const unsigned char* bytes, std::size_t size); // for callers telling the two apart
 bool isPngFile(const std::filesystem::path& path); // by content, not by name
 
 // The decoded file in its own depth: 8 or 16 bits, 1-4 channels (palettes and 1/2/4-bit grey expanded
@@ -28,6 +31,21 @@ struct Decoded {
     std::vector<std::pair<std::string, std::string>> text; // tEXt / zTXt / iTXt chunks
 };
 bool decode(const std::filesystem::path& path, const ImageLimits& limits, Decoded& out, std::string& error);
+
+// The samples as type T, converted as OpenImageIO converts them: integers scale to [0, 1] and back with
+// rounding (16 -> 8 bits: round(v / 65535 * 255); 8 -> 16 bits: v * 257).
+template <typename T>
+Image<T> toImage(const Decoded& d) {
+    Image<T> image(d.width, d.height, d.channels);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        const float unit = d.bits == 16 ? float(d.samples16[i]) / 65535.0f : float(d.samples8[i]) / 255.0f;
+        if constexpr (std::is_same_v<T, float>) image.pixels[i] = unit;
+        else if constexpr (std::is_same_v<T, std::uint16_t>)
+            image.pixels[i] = d.bits == 16 ? d.samples16[i] : std::uint16_t(d.samples8[i] * 257);
+        else image.pixels[i] = d.bits == 8 ? d.samples8[i] : std::uint8_t(std::lround(unit * 255.0f));
+    }
+    return image;
+}
 // The header and the text chunks before the pixels only (samples left empty).
 bool readHeader(const std::filesystem::path& path, const ImageLimits& limits, Decoded& out, std::string& error);
 bool decode(const unsigned char* bytes, std::size_t size, const ImageLimits& limits, Decoded& out,
