@@ -4,7 +4,9 @@
 // source rows a 3×3 filter needs as padded rows of floats (the border texel already resolved by wrap or
 // clamp, so the inner loops have no branches and vectorise), and turns them into normals one chunk of
 // pixels at a time, in three passes that each stay in L1: gradient → normal (SIMD), encode (SIMD),
-// interleave into RGB (one unaligned 4-byte store per pixel for 8-bit output).
+// interleave into RGB (one unaligned 4-byte store per pixel for 8-bit output). 8-bit heights under the
+// central filter, on images large enough, look every texel up in a table of all 511² gradients instead
+// (height_to_normal_table.h): 4096² 8-bit on one core 96 -> 20 ms, same bits.
 #include "core/height_to_normal.h"
 
 #include <algorithm>
@@ -19,6 +21,7 @@
 
 #include "core/error.h"
 #include "core/height_to_normal_kernels.h"
+#include "core/height_to_normal_table.h"
 
 namespace wrinkle {
 namespace {
@@ -79,25 +82,38 @@ class RowWindow {
     std::array<int, 3> ids_{-1, -1, -1};
 };
 
-template <HeightFilter F, typename In, typename Out>
-void convertBand(const Image<In>& height, Image<Out>& normal, const HeightToNormalOptions& options, int y0,
-                 int y1, RowWindow<RealFor<In>>& window, ChunkScratch& scratch) {
+// The factors turning a filter's sum of code differences into the gradient of the strength-scaled height:
+// strength over the filter's normaliser and the code range, signed by invert (and by the green axis for y).
+template <HeightFilter F, typename In>
+std::array<RealFor<In>, 2> gradientScale(const HeightToNormalOptions& options) {
     using Real = RealFor<In>;
     const double k = double(options.strength) / (normaliser(F) * maxValueOf<In>()) * (options.invert ? -1 : 1);
-    const Real kx = Real(k), ky = Real(options.green == GreenAxis::YUp ? k : -k);
+    return {Real(k), Real(options.green == GreenAxis::YUp ? k : -k)};
+}
+
+// Row: the padded rows' type, RealFor<In> for the kernel, or the 8-bit codes themselves for `table`.
+template <HeightFilter F, typename In, typename Out, typename Row>
+void convertBand(const Image<In>& height, Image<Out>& normal, const HeightToNormalOptions& options, int y0,
+                 int y1, RowWindow<Row>& window, ChunkScratch& scratch, const GradientTable* table) {
+    const auto [kx, ky] = gradientScale<F, In>(options);
     const int w = height.width, h = height.height, channel = options.channel;
     for (int y = y0; y < y1; ++y) {
         const int up = wrapIndex(y - 1, h, options.wrap), down = wrapIndex(y + 1, h, options.wrap);
         const std::array<int, 3> needed{up, y, down};
-        const Real* a = window.get(height, up, channel, options.wrap, needed);
-        const Real* c = window.get(height, y, channel, options.wrap, needed);
-        const Real* b = window.get(height, down, channel, options.wrap, needed);
+        const Row* a = window.get(height, up, channel, options.wrap, needed);
+        const Row* c = window.get(height, y, channel, options.wrap, needed);
+        const Row* b = window.get(height, down, channel, options.wrap, needed);
         Out* rowOut = normal.pixels.data() + normal.index(0, y);
         for (int x0 = 0; x0 < w; x0 += kChunk) {
             const int n = std::min(kChunk, w - x0);
-            normalsOfChunk<F, std::is_same_v<Out, std::uint8_t>>(a + x0, c + x0, b + x0, n, kx, ky, options.simd,
-                                                                 scratch);
-            storeChunk(scratch, n, options.simd, rowOut + 3 * std::size_t(x0));
+            if constexpr (std::is_same_v<Row, std::uint8_t>) {
+                table->lookUp(a + x0, c + x0, b + x0, n, options.simd, scratch);
+                copyOut(rowOut + 3 * std::size_t(x0), scratch.rgb.data(), 3 * std::size_t(n), options.simd);
+            } else {
+                normalsOfChunk<F, std::is_same_v<Out, std::uint8_t>>(a + x0, c + x0, b + x0, n, kx, ky,
+                                                                     options.simd, scratch);
+                storeChunk(scratch, n, options.simd, rowOut + 3 * std::size_t(x0));
+            }
         }
     }
     fenceStreamingStores(); // streaming stores are weakly ordered: publish them before the join
@@ -134,25 +150,44 @@ void validate(const Image<In>& height, const HeightToNormalOptions& options) {
     requireFinite(height, options.channel);
 }
 
-template <HeightFilter F, typename In, typename Out>
-void convertAll(const Image<In>& height, Image<Out>& normal, const HeightToNormalOptions& options) {
+template <HeightFilter F, typename In, typename Out, typename Row>
+void convertInBands(const Image<In>& height, Image<Out>& normal, const HeightToNormalOptions& options,
+                    const GradientTable* table) {
     int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
     threads = std::clamp(threads, 1, std::max(1, height.height / 8)); // a thread needs rows to be worth it
     // Every allocation happens here, on the calling thread: a worker cannot throw.
-    std::vector<RowWindow<RealFor<In>>> windows;
+    std::vector<RowWindow<Row>> windows;
     windows.reserve(std::size_t(threads));
     for (int t = 0; t < threads; ++t) windows.emplace_back(height.width);
     std::vector<ChunkScratch> scratch(static_cast<std::size_t>(threads));
     auto band = [&](int t) {
         int y0 = int(std::int64_t(height.height) * t / threads);
         int y1 = int(std::int64_t(height.height) * (t + 1) / threads);
-        convertBand<F>(height, normal, options, y0, y1, windows[std::size_t(t)], scratch[std::size_t(t)]);
+        convertBand<F>(height, normal, options, y0, y1, windows[std::size_t(t)], scratch[std::size_t(t)], table);
     };
     std::vector<std::thread> workers;
     workers.reserve(std::size_t(threads - 1));
     for (int t = 1; t < threads; ++t) workers.emplace_back(band, t);
     band(0);
     for (auto& worker : workers) worker.join();
+}
+
+template <HeightFilter F, typename In, typename Out>
+void convertAll(const Image<In>& height, Image<Out>& normal, const HeightToNormalOptions& options) {
+    if constexpr (F == HeightFilter::Central && std::is_same_v<In, std::uint8_t> &&
+                  std::is_same_v<Out, std::uint8_t>) {
+        const std::size_t texels = std::size_t(height.width) * std::size_t(height.height);
+        const std::size_t entries = std::size_t(GradientTable::kSide) * GradientTable::kSide;
+        // Filling the table costs about as much as converting two texels per entry directly.
+        if (options.lookup == GradientLookup::Always ||
+            (options.lookup == GradientLookup::Auto && texels >= 2 * entries)) {
+            ChunkScratch scratch;
+            const auto [kx, ky] = gradientScale<F, In>(options);
+            const GradientTable table(kx, ky, options.simd, scratch);
+            return convertInBands<F, In, Out, std::uint8_t>(height, normal, options, &table);
+        }
+    }
+    convertInBands<F, In, Out, RealFor<In>>(height, normal, options, nullptr);
 }
 
 } // namespace

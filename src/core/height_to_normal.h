@@ -25,6 +25,9 @@ namespace wrinkle {
 enum class HeightFilter { Central, Sobel, Scharr };
 enum class BorderWrap { Repeat, Clamp };
 enum class GreenAxis { YUp, YDown }; // YUp: OpenGL / glTF; YDown: DirectX
+// 8-bit heights under the central filter can only make 511 x 511 gradients; Auto encodes each of them once
+// and looks texels up when the image is large enough to repay it. Every choice gives the same bits (tested).
+enum class GradientLookup { Auto, Always, Never };
 
 struct HeightToNormalOptions {
     float strength = 4.0f; // height of white above black, in texels; finite, in (0, kMaxStrength]
@@ -35,6 +38,7 @@ struct HeightToNormalOptions {
     int channel = 0;     // which channel of the height image holds the height
     int threads = 0;     // 0 = one per hardware thread
     bool simd = true;    // false: the plain scalar loops only (tests check both give the same bits)
+    GradientLookup lookup = GradientLookup::Auto;
 };
 
 inline constexpr float kMaxStrength = 1.0e6f;

@@ -62,7 +62,7 @@ inline std::uint32_t pack8(float nx, float ny, float nz) { // 0x00BBGGRR
 struct ChunkScratch {
     std::array<float, kChunk> nx{}, ny{}, nz{};
     std::array<std::uint32_t, kChunk> packed{};
-    alignas(16) std::array<std::uint8_t, 3 * kChunk> rgb{};
+    alignas(16) std::array<std::uint8_t, 3 * kChunk + 16> rgb{}; // + 16: room for a 16-byte store's overrun
 };
 
 // a/c/b: the padded rows above, at and below, already offset to the chunk's first column (index i is
@@ -178,10 +178,12 @@ static_assert(std::endian::native == std::endian::little, "the 8-bit store packs
 
 // Eight 0x00BBGGRR pixels make 24 bytes: three little-endian 8-byte words, stored one by one (a 24-byte
 // copy of a stack array would reload 16 bytes straddling two fresh stores and stall store forwarding).
-inline void interleave8(const std::uint32_t* packed, int n, std::uint8_t* rgb) {
+// texel(i) gives pixel i's packed code.
+template <typename Texel>
+void interleave8(int n, std::uint8_t* rgb, Texel texel) {
     int i = 0;
     for (; i + 8 <= n; i += 8) {
-        auto q = [p = packed + i](int k) { return std::uint64_t(p[k]); };
+        auto q = [&](int k) { return std::uint64_t(texel(i + k)); };
         const std::uint64_t w0 = q(0) | q(1) << 24 | q(2) << 48;
         const std::uint64_t w1 = q(2) >> 16 | q(3) << 8 | q(4) << 32 | q(5) << 56;
         const std::uint64_t w2 = q(5) >> 8 | q(6) << 16 | q(7) << 40;
@@ -189,14 +191,17 @@ inline void interleave8(const std::uint32_t* packed, int n, std::uint8_t* rgb) {
         std::memcpy(rgb + 3 * i + 8, &w1, 8);
         std::memcpy(rgb + 3 * i + 16, &w2, 8);
     }
-    for (; i < n; ++i) std::memcpy(rgb + 3 * i, packed + i, 3);
+    for (; i < n; ++i) {
+        const std::uint32_t code = texel(i);
+        std::memcpy(rgb + 3 * i, &code, 3);
+    }
 }
 
 // Writes one chunk of n normals (computed by normalsOfChunk<.., Pack8 = is 8-bit>) into RGB texels.
 template <typename Out>
 void storeChunk(ChunkScratch& s, int n, bool stream, Out* dst) {
     if constexpr (std::is_same_v<Out, std::uint8_t>) {
-        interleave8(s.packed.data(), n, s.rgb.data());
+        interleave8(n, s.rgb.data(), [p = s.packed.data()](int i) { return p[i]; });
         copyOut(dst, s.rgb.data(), 3 * std::size_t(n), stream);
     } else {
         for (std::size_t i = 0; i < std::size_t(n); ++i) {

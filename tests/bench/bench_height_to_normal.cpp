@@ -31,11 +31,13 @@ const wrinkle::Image8& heightMap() {
     return image;
 }
 
-void convert(benchmark::State& state, int threads, bool simd) {
+void convert(benchmark::State& state, int threads, bool simd,
+             wrinkle::GradientLookup lookup = wrinkle::GradientLookup::Auto) {
     const wrinkle::Image8& height = heightMap();
     wrinkle::HeightToNormalOptions options;
     options.threads = threads;
     options.simd = simd;
+    options.lookup = lookup;
     wrinkle::Image8 normal = wrinkle::heightToNormal<std::uint8_t>(height, options); // warm: pages mapped
     for (auto _ : state) {
         wrinkle::heightToNormal(height, normal, options);
@@ -50,6 +52,13 @@ void convert(benchmark::State& state, int threads, bool simd) {
 void BM_HeightToNormal8_AllCores(benchmark::State& state) { convert(state, 0, true); }
 void BM_HeightToNormal8_OneThread(benchmark::State& state) { convert(state, 1, true); }
 void BM_HeightToNormal8_OneThreadScalar(benchmark::State& state) { convert(state, 1, false); }
+// Every texel normalised by the kernel (what sobel, scharr and 16-bit or float input always do).
+void BM_HeightToNormal8_AllCoresNoTable(benchmark::State& state) {
+    convert(state, 0, true, wrinkle::GradientLookup::Never);
+}
+void BM_HeightToNormal8_OneThreadNoTable(benchmark::State& state) {
+    convert(state, 1, true, wrinkle::GradientLookup::Never);
+}
 
 void BM_HeightToNormal8_FreshOutput(benchmark::State& state) { // includes allocating and faulting 48 MiB
     const wrinkle::Image8& height = heightMap();
@@ -74,5 +83,7 @@ void BM_MemcpyFloor(benchmark::State& state) { // same output size: 4096² RGB b
 BENCHMARK(BM_HeightToNormal8_AllCores)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_HeightToNormal8_OneThread)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_HeightToNormal8_OneThreadScalar)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_HeightToNormal8_AllCoresNoTable)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_HeightToNormal8_OneThreadNoTable)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_HeightToNormal8_FreshOutput)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MemcpyFloor)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -316,6 +316,47 @@ TEST(HeightToNormal, FastPathsAgreeBitForBitWithScalarAndAcrossThreadCounts) {
     }
 }
 
+// The 8-bit central path may look every texel up in a table of all 511² gradients; it must give the
+// kernel's own bits under every option that changes the table, including the random map's extreme
+// gradients (±255) and a strength large enough to saturate codes.
+TEST(HeightToNormal, GradientTableGivesTheKernelsBitsUnderEveryOption) {
+    Image8 height = randomHeights(523, 41, 5);
+    height.at(7, 3) = 255, height.at(9, 3) = 0, height.at(8, 2) = 0, height.at(8, 4) = 255; // dx = -255, dy = -255
+    std::size_t variants = 0;
+    for (float strength : {0.5f, 5.0f, 3000.0f})
+        for (BorderWrap wrap : {BorderWrap::Repeat, BorderWrap::Clamp})
+            for (GreenAxis green : {GreenAxis::YUp, GreenAxis::YDown})
+                for (bool invert : {false, true})
+                    for (bool simd : {true, false}) {
+                        auto options = withOptions(strength, HeightFilter::Central, wrap, green);
+                        options.invert = invert;
+                        options.simd = simd;
+                        options.threads = 2;
+                        options.lookup = GradientLookup::Never;
+                        auto direct = heightToNormal<std::uint8_t>(height, options);
+                        options.lookup = GradientLookup::Always;
+                        auto looked = heightToNormal<std::uint8_t>(height, options);
+                        ASSERT_EQ(looked.pixels, direct.pixels) << strength << " " << toString(wrap) << " "
+                                                                << toString(green) << " " << invert << simd;
+                        options.green = green == GreenAxis::YUp ? GreenAxis::YDown : GreenAxis::YUp;
+                        // Twin: the table honours the options (a table built for the other axis differs).
+                        EXPECT_NE(heightToNormal<std::uint8_t>(height, options).pixels, looked.pixels);
+                        ++variants;
+                    }
+    EXPECT_EQ(variants, 48u);
+}
+
+TEST(HeightToNormal, LargeImagesUseTheTableByDefaultWithTheSameBits) {
+    Image8 height = randomHeights(1024, 520, 13); // 532k texels: over the Auto threshold (2 x 511²)
+    auto options = withOptions(4.0f);
+    auto automatic = heightToNormal<std::uint8_t>(height, options);
+    options.lookup = GradientLookup::Never;
+    EXPECT_EQ(automatic.pixels, heightToNormal<std::uint8_t>(height, options).pixels);
+    options.lookup = GradientLookup::Always;
+    options.strength = 4.5f; // twin: another strength is another table
+    EXPECT_NE(automatic.pixels, heightToNormal<std::uint8_t>(height, options).pixels);
+}
+
 TEST(HeightToNormal, InvertIsTheNegatedHeightMapAndChannelPicksTheChannel) {
     Image8 height = randomHeights(20, 20, 3), negated = height;
     for (auto& v : negated.pixels) v = std::uint8_t(255 - v);
