@@ -1,168 +1,327 @@
 // The triangle pass of the tangent builder (DESIGN.md "Per-vertex frame"; angle weights as MikkTSpace).
-// Triangles go through in blocks held as a struct of arrays, one short loop per stage: gather (scalar),
-// measure and weigh (plain float arithmetic the compiler turns into SIMD), scatter (scalar). One loop doing
-// a whole triangle was a single chain of divisions, square roots and polynomials: 2.5x slower. In the SIMD
-// stages choices are arithmetic (copysign, 0/1 products) and tests are 0/1 values, never `?:` on floats,
-// which GCC will not vectorise under the default -ftrapping-math.
+// Triangles go through W at a time, one triangle per SIMD lane: gather the corners' vertices, measure
+// and weigh in lanes, then scatter each corner's contribution into its vertex's sum in triangle order.
+// The arithmetic is written once on GCC/Clang vector types (the Lanes templates below); it runs
+// 8 lanes wide with AVX2 gathers where the CPU has them, 4 lanes wide with plain loads elsewhere. Both
+// perform the same IEEE operations per lane in the same order (no FMA contraction: the file's vector
+// code has none to contract), so they give the same bits (tested). Choices are bit masks, never `?:`
+// on floats, and there are no libm calls: atan2 and 1/sqrt are polynomial and Newton approximations.
 #include "core/corner_accumulation.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <string>
 
 #include "core/error.h"
-#include "core/tangent_space.h"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define WRINKLE_CORNERS_AVX2 1
+#endif
+
+// 32-byte vector types in functions compiled for the baseline ISA: GCC warns that their ABI differs
+// from AVX code. None crosses a call boundary (everything below is inlined into one entry point).
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace wrinkle {
 namespace {
 
-constexpr std::size_t kBlock = 64;
 constexpr float kPi = 3.14159265358979f;
+#define WRINKLE_LANE_INLINE [[gnu::always_inline]] inline
 
-// What the pass reads of a vertex: its first 32 bytes, in the same layout, so that the copy is two
-// 16-byte moves instead of eight scalar ones.
-struct CornerData {
-    glm::vec3 position;
-    glm::vec3 normal;
-    glm::vec2 uv;
+// Spelled out per width: GCC drops vector_size on a dependent size.
+template <int W>
+struct Lanes;
+template <>
+struct Lanes<4> {
+    typedef float F __attribute__((vector_size(16)));
+    typedef std::int32_t I __attribute__((vector_size(16)));
 };
-static_assert(sizeof(CornerData) == 32 && offsetof(Vertex, normal) == offsetof(CornerData, normal) &&
-                  offsetof(Vertex, uv) == offsetof(CornerData, uv),
-              "CornerData must mirror the head of Vertex");
-
-struct TriangleBlock {
-    CornerData corner[3][kBlock];
-    float tx[kBlock], ty[kBlock], tz[kBlock];          // dP/du * |det|: the direction of dP/du
-    float faceLength2[kBlock];                         // |e1 x e2|^2
-    float tangentLength2[kBlock];
-    float edgeDot[2][kBlock];  // the dot products of the two edges at corners 0 and 1
-    float weight[3][kBlock];   // corner angle / |t|
-    std::int32_t valid[kBlock];
-    std::int32_t leftCorners[kBlock]; // bit k: corner k has w = -1
+template <>
+struct Lanes<8> {
+    typedef float F __attribute__((vector_size(32)));
+    typedef std::int32_t I __attribute__((vector_size(32)));
 };
 
-void gather(const Mesh& mesh, std::size_t first, std::size_t count, TriangleBlock& b) {
-    const Vertex* vertices = mesh.vertices.data();
-    const std::uint32_t* indices = mesh.indices.data() + 3 * first;
-    const std::size_t vertexCount = mesh.vertices.size();
-    for (std::size_t j = 0; j < count; ++j) {
-        for (int k = 0; k < 3; ++k) {
-            std::uint32_t index = indices[3 * j + std::size_t(k)];
-            if (index >= vertexCount)
-                throw Error("mesh index " + std::to_string(index) + " is out of range (" +
-                            std::to_string(vertexCount) + " vertices)");
-            const Vertex& vertex = vertices[index];
-            b.corner[k][j] = CornerData{vertex.position, vertex.normal, vertex.uv};
-        }
+// One group of W triangles: their corners' vertex indices and attributes, one lane per triangle.
+template <int W>
+struct Group {
+    using F = typename Lanes<W>::F;
+    const std::uint32_t* corners;    // 3 W vertex indices, triangle by triangle, in the mesh or in `spare`
+    std::uint32_t spare[3 * W];      // a short last group, its last triangle repeated in the unused lanes
+    F position[3][3], normal[3][3], uv[3][2]; // [corner][axis]
+    std::uint32_t index(int k, int lane) const { return corners[3 * lane + k]; }
+};
+
+// What a group gives the scatter: per corner and lane the CornerSum to add, (weighted T, 1), or zero for
+// a degenerate triangle.
+template <int W>
+struct Contributions {
+    typedef float Sum4 __attribute__((vector_size(16)));
+    Sum4 add[3][W];                       // [corner][lane]
+    alignas(4 * W) std::int32_t left[W];  // bit k: corner k has w = -1 (0 when not valid)
+    unsigned validLanes;                  // bit l: lane l's triangle is not degenerate
+    bool anyLeft;                         // some lane has a w = -1 corner
+};
+
+// The 4x4 transpose of four W-lane rows within each 128-bit half (unpack, then shuffle): for W = 8,
+// out[c] holds element c of each row in its low half and element c + 4 in its high half. Turns
+// vertices (rows) into attributes (lanes) and lanes of sums back into sums.
+template <int W>
+WRINKLE_LANE_INLINE void transposeQuads(const typename Lanes<W>::F (&in)[4], typename Lanes<W>::F (&out)[4]) {
+    using I = typename Lanes<W>::I;
+    I lo, hi, first, second;
+    if constexpr (W == 4) {
+        lo = I{0, 4, 1, 5}, hi = I{2, 6, 3, 7}, first = I{0, 1, 4, 5}, second = I{2, 3, 6, 7};
+    } else {
+        lo = I{0, 8, 1, 9, 4, 12, 5, 13}, hi = I{2, 10, 3, 11, 6, 14, 7, 15};
+        first = I{0, 1, 8, 9, 4, 5, 12, 13}, second = I{2, 3, 10, 11, 6, 7, 14, 15};
+    }
+    auto a = __builtin_shuffle(in[0], in[1], lo), b = __builtin_shuffle(in[0], in[1], hi);
+    auto c = __builtin_shuffle(in[2], in[3], lo), d = __builtin_shuffle(in[2], in[3], hi);
+    out[0] = __builtin_shuffle(a, c, first), out[1] = __builtin_shuffle(a, c, second);
+    out[2] = __builtin_shuffle(b, d, first), out[3] = __builtin_shuffle(b, d, second);
+}
+
+// Four W-lane rows (x, y, z, count) to W four-float sums.
+template <int W>
+WRINKLE_LANE_INLINE void transposeToSums(const typename Lanes<W>::F (&rows)[4],
+                                         typename Contributions<W>::Sum4* out) {
+    typename Lanes<W>::F sums[4];
+    transposeQuads<W>(rows, sums);
+    for (int r = 0; r < 4; ++r) {
+        std::memcpy(&out[r], &sums[r], 16);
+        if constexpr (W == 8) std::memcpy(&out[r + 4], reinterpret_cast<const char*>(&sums[r]) + 16, 16);
     }
 }
 
-// Edges, uv determinant, validity and each corner's handedness. Degenerate triangles compute garbage
-// (maybe NaN) here and in weigh(); scatter() skips them.
-void measure(std::size_t count, bool vGrowsUp, TriangleBlock& b) {
-    for (std::size_t j = 0; j < count; ++j) {
-        const CornerData &c0 = b.corner[0][j], &c1 = b.corner[1][j], &c2 = b.corner[2][j];
-        glm::vec3 e1 = c1.position - c0.position, e2 = c2.position - c0.position;
-        glm::vec2 d1 = c1.uv - c0.uv, d2 = c2.uv - c0.uv;
-        glm::vec3 face = glm::cross(e1, e2);
-        float detA = d1.x * d2.y, detB = d2.x * d1.y, det = detA - detB;
-        glm::vec3 t = dPduTimesDeterminant(e1, e2, d1, d2) * std::copysign(1.0f, det);
-        float faceLength2 = glm::dot(face, face), tangentLength2 = glm::dot(t, t);
-        // Zero area (sin of the angle at corner 0 below 1e-6, or NaN), collinear uvs, or an overflow.
-        b.valid[j] = std::int32_t(faceLength2 > 1e-12f * glm::dot(e1, e1) * glm::dot(e2, e2)) &
-                     std::int32_t(!isDeterminantNoise(detA, detB)) & std::int32_t(tangentLength2 > 0.0f) &
-                     std::int32_t(tangentLength2 < INFINITY);
-        b.tx[j] = t.x, b.ty[j] = t.y, b.tz[j] = t.z;
-        b.faceLength2[j] = faceLength2;
-        b.tangentLength2[j] = tangentLength2;
-        b.edgeDot[0][j] = glm::dot(e1, e2);
-        b.edgeDot[1][j] = glm::dot(e1, c1.position - c2.position);
-        // w = -sign(det) * sign(dot(N, e1 x e2)) for bitangent = -dP/dv, since cross(dP/du, dP/dv) is
-        // (e1 x e2) / det; per corner, with that corner's own normal.
-        std::int32_t negativeDet = std::int32_t(det < 0.0f) ^ std::int32_t(vGrowsUp);
-        std::int32_t left = 0;
-        for (int k = 0; k < 3; ++k) {
-            std::int32_t against = std::int32_t(glm::dot(b.corner[k][j].normal, face) < 0.0f);
-            left |= (1 ^ negativeDet ^ against) << k;
-        }
-        b.leftCorners[j] = left;
-    }
+template <typename F, typename I>
+WRINKLE_LANE_INLINE F bitsAnd(F x, I mask) {
+    return F(I(x) & mask);
+}
+template <typename F>
+WRINKLE_LANE_INLINE F absolute(F x) {
+    using I = decltype(x < x);
+    return F(I(x) & 0x7fffffff);
+}
+template <typename F>
+WRINKLE_LANE_INLINE F signOf(F x) { // +1 or -1 by the sign bit (copysign(1, x))
+    using I = decltype(x < x);
+    return F((I(x) & std::int32_t(0x80000000u)) | 0x3f800000);
 }
 
 // atan2(y, x) for y > 0 within 1e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], unfolded by symmetry).
-inline float approximateAtan2(float y, float x) {
-    float ax = std::abs(x);
-    float spread = std::abs(ax - y);
-    float r = (ax + y - spread) / (ax + y + spread); // min / max
-    float r2 = r * r;
-    float a = r * (0.9998660f + r2 * (-0.3302995f + r2 * (0.1801410f + r2 * (-0.0851330f + r2 * 0.0208351f))));
-    a = 0.25f * kPi + std::copysign(1.0f, y - ax) * (0.25f * kPi - a); // y > |x|: pi/2 - a
-    return 0.5f * kPi + std::copysign(1.0f, x) * (a - 0.5f * kPi);     // x < 0: pi - a
+template <typename F>
+WRINKLE_LANE_INLINE F approximateAtan2(F y, F x) {
+    F ax = absolute(x);
+    F spread = absolute(ax - y);
+    F r = (ax + y - spread) / (ax + y + spread); // min / max
+    F r2 = r * r;
+    F a = r * (0.9998660f + r2 * (-0.3302995f + r2 * (0.1801410f + r2 * (-0.0851330f + r2 * 0.0208351f))));
+    a = 0.25f * kPi + signOf(y - ax) * (0.25f * kPi - a); // y > |x|: pi/2 - a
+    return 0.5f * kPi + signOf(x) * (a - 0.5f * kPi);     // x < 0: pi - a
 }
 
 // 1 / sqrt(x) within 5e-6 relative for normal positive floats: the bit-pattern estimate and two Newton
-// steps (Lomont 2003, "Fast inverse square root"). std::sqrt would do, but its errno path keeps the loop
-// from SIMD and it was a tenth of the pass. x below FLT_MIN (a triangle of 1e-19 area) gets a rougher,
-// still finite and positive, weight.
-inline float approximateInverseSqrt(float x) {
-    float y = std::bit_cast<float>(0x5f375a86u - (std::bit_cast<std::uint32_t>(x) >> 1));
+// steps (Lomont 2003, "Fast inverse square root"). x below FLT_MIN (a triangle of 1e-19 area) gets a
+// rougher, still finite and positive, weight.
+template <typename F>
+WRINKLE_LANE_INLINE F approximateInverseSqrt(F x) {
+    using I = decltype(x < x);
+    F y = F(0x5f375a86 - (I(x) >> 1)); // x > 0: the arithmetic shift is the logical one
     y *= 1.5f - 0.5f * x * y * y;
     return y * (1.5f - 0.5f * x * y * y);
 }
 
-// Corner angles atan2(|e1 x e2|, edge dot): one cross product serves all three corners, no edge needs
-// normalising, and std::acos would cost more than the rest of the pass. Over |t|, so that each triangle
-// adds its unit tangent times the angle.
-void weigh(std::size_t count, TriangleBlock& b) {
-    for (std::size_t j = 0; j < count; ++j) {
-        float faceLength = b.faceLength2[j] * approximateInverseSqrt(b.faceLength2[j]);
-        float perLength = approximateInverseSqrt(b.tangentLength2[j]);
-        float angle0 = approximateAtan2(faceLength, b.edgeDot[0][j]);
-        float angle1 = approximateAtan2(faceLength, b.edgeDot[1][j]);
-        float angle2 = kPi - angle0 - angle1;
-        b.weight[0][j] = angle0 * perLength;
-        b.weight[1][j] = angle1 * perLength;
-        b.weight[2][j] = 0.5f * (angle2 + std::abs(angle2)) * perLength; // max(angle2, 0)
+// Edges, uv determinant, validity, corner angles over |t| and each corner's handedness, for W lanes.
+// w = -sign(det) * sign(dot(N, e1 x e2)) for bitangent = -dP/dv, since cross(dP/du, dP/dv) is
+// (e1 x e2) / det; per corner, with that corner's own normal. Degenerate lanes compute garbage (maybe
+// NaN) that the valid mask zeroes.
+template <int W>
+WRINKLE_LANE_INLINE void measure(const Group<W>& g, bool vGrowsUp, Contributions<W>& out) {
+    using F = typename Lanes<W>::F;
+    using I = typename Lanes<W>::I;
+    const F(&p)[3][3] = g.position;
+    F e1[3], e2[3], c21[3];
+    for (int a = 0; a < 3; ++a) e1[a] = p[1][a] - p[0][a], e2[a] = p[2][a] - p[0][a], c21[a] = p[1][a] - p[2][a];
+    F d1u = g.uv[1][0] - g.uv[0][0], d1v = g.uv[1][1] - g.uv[0][1];
+    F d2u = g.uv[2][0] - g.uv[0][0], d2v = g.uv[2][1] - g.uv[0][1];
+    F face[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    F detA = d1u * d2v, detB = d2u * d1v, det = detA - detB;
+    F s = signOf(det);
+    F t[3]; // dP/du * |det|: the direction of dP/du
+    for (int a = 0; a < 3; ++a) t[a] = (d2v * e1[a] - d1v * e2[a]) * s;
+    auto dot = [](const F* u, const F* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+    F faceLength2 = dot(face, face), tangentLength2 = dot(t, t);
+    // Zero area (sin of the angle at corner 0 below 1e-6, or NaN), collinear uvs, or an overflow.
+    I valid = (faceLength2 > 1e-12f * dot(e1, e1) * dot(e2, e2)) &
+              (absolute(detA - detB) > 1e-6f * (absolute(detA) + absolute(detB))) & (tangentLength2 > 0.0f) &
+              (tangentLength2 < INFINITY);
+    // Corner angles atan2(|e1 x e2|, edge dot): one cross product serves all three corners, no edge
+    // needs normalising. Over |t|, so that each triangle adds its unit tangent times the angle.
+    F faceLength = faceLength2 * approximateInverseSqrt(faceLength2);
+    F perLength = approximateInverseSqrt(tangentLength2);
+    F angle0 = approximateAtan2(faceLength, dot(e1, e2));
+    F angle1 = approximateAtan2(faceLength, dot(e1, c21));
+    F angle2 = kPi - angle0 - angle1;
+    F weight[3] = {angle0 * perLength, angle1 * perLength, 0.5f * (angle2 + absolute(angle2)) * perLength};
+    I negativeDet = (det < 0.0f) ^ (vGrowsUp ? I{} - 1 : I{});
+    I left = I{};
+    for (int k = 0; k < 3; ++k) {
+        I against = dot(g.normal[k], face) < 0.0f;
+        left |= ~(negativeDet ^ against) & (1 << k); // w = -1 unless exactly one of the two flips it
+        const F rows[4] = {bitsAnd(weight[k] * t[0], valid), bitsAnd(weight[k] * t[1], valid),
+                           bitsAnd(weight[k] * t[2], valid), bitsAnd(F{} + 1.0f, valid)};
+        transposeToSums<W>(rows, out.add[k]);
+    }
+    I leftBits = left & valid;
+    std::memcpy(out.left, &leftBits, sizeof leftBits);
+    I anyLeft = leftBits;
+    out.validLanes = 0;
+    for (int l = 0; l < W; ++l) anyLeft[0] |= anyLeft[l], out.validLanes |= unsigned(valid[l] & 1) << l;
+    out.anyLeft = anyLeft[0] != 0;
+}
+
+// Where the scatter writes, as plain pointers: reached through the vectors, every store (a memcpy, which
+// may alias anything) made the compiler reload them.
+struct ScatterTargets {
+    CornerSums& sums;
+    CornerSum* right;
+    CornerSum* left = nullptr; // allocated on the first w = -1 corner
+    std::uint8_t* leftCorners;
+    std::size_t degenerate = 0;
+
+    explicit ScatterTargets(CornerSums& s) : sums(s), right(s.rightHanded.data()), leftCorners(s.leftCorners.data()) {}
+    void allocateLeft() {
+        sums.leftHanded.assign(sums.rightHanded.size(), CornerSum(0.0f));
+        left = sums.leftHanded.data();
+    }
+    ~ScatterTargets() { sums.degenerateTriangles += degenerate; }
+};
+
+// Adds each corner's contribution to its vertex's sum, triangle by triangle, corners in order: the
+// order of the additions is the same whatever the lane count.
+template <int W>
+WRINKLE_LANE_INLINE void scatter(const Group<W>& g, const Contributions<W>& c, int lanes, std::size_t first,
+                                 ScatterTargets& to) {
+    using Sum4 = typename Contributions<W>::Sum4;
+    auto add = [&](CornerSum* sums, int k, int l) {
+        CornerSum* sum = sums + g.index(k, l);
+        Sum4 now;
+        std::memcpy(&now, sum, sizeof now);
+        now += c.add[k][l];
+        std::memcpy(sum, &now, sizeof now);
+    };
+    to.degenerate += std::size_t(std::popcount(~c.validLanes & ((1u << lanes) - 1u)));
+    if (!c.anyLeft) { // the common case: every corner goes to the w = +1 sums (degenerate ones add zero)
+        for (int l = 0; l < lanes; ++l)
+            for (int k = 0; k < 3; ++k) add(to.right, k, l);
+        return;
+    }
+    if (to.left == nullptr) to.allocateLeft();
+    for (int l = 0; l < lanes; ++l) {
+        const auto left = std::uint32_t(c.left[l]);
+        to.leftCorners[first + std::size_t(l)] = std::uint8_t(left);
+        for (int k = 0; k < 3; ++k) add((left >> k & 1u) != 0 ? to.left : to.right, k, l);
     }
 }
 
-void scatter(const Mesh& mesh, std::size_t first, std::size_t count, const TriangleBlock& b, CornerSums& sums) {
-    const std::uint32_t* indices = mesh.indices.data() + 3 * first;
-    for (std::size_t j = 0; j < count; ++j) {
-        if (b.valid[j] == 0) {
-            ++sums.degenerateTriangles;
-            continue;
-        }
-        sums.leftCorners[first + j] = std::uint8_t(b.leftCorners[j]);
-        glm::vec4 t{b.tx[j], b.ty[j], b.tz[j], 0.0f};
-        for (int k = 0; k < 3; ++k) {
-            std::uint32_t vertex = indices[3 * j + std::size_t(k)];
-            glm::vec4 contribution = b.weight[k][j] * t + glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-            if ((b.leftCorners[j] >> k & 1) != 0) {
-                if (sums.leftHanded.empty()) sums.leftHanded.assign(sums.rightHanded.size(), CornerSum(0.0f));
-                sums.leftHanded[vertex] += contribution;
-            } else {
-                sums.rightHanded[vertex] += contribution;
+[[noreturn]] void throwIndexOutOfRange(std::uint32_t index, std::size_t vertexCount) {
+    throw Error("mesh index " + std::to_string(index) + " is out of range (" + std::to_string(vertexCount) +
+                " vertices)");
+}
+
+// Points the group at the indices of triangles [first, first + lanes) and checks them. A short last group
+// repeats its last triangle in the spare lanes, which the scatter skips.
+template <int W>
+WRINKLE_LANE_INLINE void loadIndices(const Mesh& mesh, std::size_t first, int lanes, Group<W>& g) {
+    g.corners = mesh.indices.data() + 3 * first;
+    if (lanes < W) {
+        for (int i = 0; i < 3 * W; ++i) g.spare[i] = g.corners[i < 3 * lanes ? i : 3 * (lanes - 1) + i % 3];
+        g.corners = g.spare;
+    }
+    std::uint32_t largest = 0;
+    for (int i = 0; i < 3 * W; ++i) largest = largest > g.corners[i] ? largest : g.corners[i];
+    if (largest >= mesh.vertices.size()) throwIndexOutOfRange(largest, mesh.vertices.size());
+}
+
+static_assert(offsetof(Vertex, position) == 0 && offsetof(Vertex, normal) == 12 && offsetof(Vertex, uv) == 24,
+              "loadCorners reads position, normal and uv as the first 8 floats of a Vertex");
+
+// Each corner's 8 floats from W vertices: 16-byte loads, 4 vertices per 128-bit half, transposed.
+template <int W>
+WRINKLE_LANE_INLINE void loadCorners(const Mesh& mesh, Group<W>& g) {
+    using F = typename Lanes<W>::F;
+    const char* base = reinterpret_cast<const char*>(mesh.vertices.data());
+    for (int k = 0; k < 3; ++k) {
+        F head[4], tail[4]; // floats 0-3 (position, normal.x) and 4-7 (normal.yz, uv) of each vertex
+        for (int i = 0; i < 4; ++i) {
+            const char* v = base + std::size_t(g.index(k, i)) * sizeof(Vertex);
+            if constexpr (W == 4) {
+                std::memcpy(&head[i], v, 16);
+                std::memcpy(&tail[i], v + 16, 16);
+            } else { // whole registers: halves written to memory and read back as one would stall forwarding
+                const char* w = base + std::size_t(g.index(k, i + 4)) * sizeof(Vertex);
+                using F4 = typename Lanes<4>::F;
+                F4 a, b, c, d;
+                std::memcpy(&a, v, 16), std::memcpy(&b, w, 16), std::memcpy(&c, v + 16, 16), std::memcpy(&d, w + 16, 16);
+                head[i] = __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
+                tail[i] = __builtin_shufflevector(c, d, 0, 1, 2, 3, 4, 5, 6, 7);
             }
         }
+        F columns[4];
+        transposeQuads<W>(head, columns);
+        for (int a = 0; a < 3; ++a) g.position[k][a] = columns[a];
+        g.normal[k][0] = columns[3];
+        transposeQuads<W>(tail, columns);
+        g.normal[k][1] = columns[0], g.normal[k][2] = columns[1];
+        g.uv[k][0] = columns[2], g.uv[k][1] = columns[3];
     }
 }
+
+template <int W>
+WRINKLE_LANE_INLINE void accumulateGroups(const Mesh& mesh, bool vGrowsUp, CornerSums& sums) {
+    ScatterTargets targets(sums);
+    Group<W> group{};
+    Contributions<W> contributions;
+    for (std::size_t first = 0; first < mesh.triangleCount(); first += W) {
+        const int lanes = int(std::min<std::size_t>(mesh.triangleCount() - first, W));
+        loadIndices(mesh, first, lanes, group);
+        loadCorners(mesh, group);
+        measure(group, vGrowsUp, contributions);
+        scatter(group, contributions, lanes, first, targets);
+    }
+}
+
+void accumulateFourLanes(const Mesh& mesh, bool vGrowsUp, CornerSums& sums) {
+    accumulateGroups<4>(mesh, vGrowsUp, sums);
+}
+
+#if WRINKLE_CORNERS_AVX2
+// The same code, 8 lanes wide in AVX2 registers.
+[[gnu::target("avx2")]] void accumulateEightLanes(const Mesh& mesh, bool vGrowsUp, CornerSums& sums) {
+    accumulateGroups<8>(mesh, vGrowsUp, sums);
+}
+#endif
 
 } // namespace
 
-CornerSums accumulateCorners(const Mesh& mesh, bool vGrowsUp) {
+CornerSums accumulateCorners(const Mesh& mesh, bool vGrowsUp, CornerLanes lanes) {
     CornerSums sums;
     sums.rightHanded.assign(mesh.vertices.size(), CornerSum(0.0f));
     sums.leftCorners.assign(mesh.triangleCount(), 0);
-    TriangleBlock block;
-    for (std::size_t first = 0; first < mesh.triangleCount(); first += kBlock) {
-        std::size_t count = glm::min(kBlock, mesh.triangleCount() - first);
-        gather(mesh, first, count, block);
-        measure(count, vGrowsUp, block);
-        weigh(count, block);
-        scatter(mesh, first, count, block, sums);
+    if (mesh.triangleCount() == 0) return sums;
+#if WRINKLE_CORNERS_AVX2
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (lanes == CornerLanes::Widest && avx2) {
+        accumulateEightLanes(mesh, vGrowsUp, sums);
+        return sums;
     }
+#endif
+    (void)lanes;
+    accumulateFourLanes(mesh, vGrowsUp, sums);
     return sums;
 }
 

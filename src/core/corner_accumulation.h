@@ -21,8 +21,12 @@ struct CornerSums {
     std::size_t degenerateTriangles = 0;
 };
 
+// Widest: 8 lanes with AVX2 gathers where the CPU has them; Four: 4 lanes with plain loads (the path
+// every other CPU takes). Both give the same bits.
+enum class CornerLanes { Widest, Four };
+
 // Handedness per corner: w = sign(dot(cross(N, T), bitangent)), bitangent = -dP/dv, or +dP/dv when
 // vGrowsUp. Reads the mesh only; throws Error on an index out of range.
-CornerSums accumulateCorners(const Mesh& mesh, bool vGrowsUp);
+CornerSums accumulateCorners(const Mesh& mesh, bool vGrowsUp, CornerLanes lanes = CornerLanes::Widest);
 
 } // namespace wrinkle

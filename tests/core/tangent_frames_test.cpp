@@ -1,11 +1,14 @@
 // Per-vertex tangent frames: handedness rule, mirror split, degenerate input, angle weighting, random meshes.
+#include "core/corner_accumulation.h"
 #include "core/error.h"
 #include "core/procedural.h"
 #include "core/tangent_frames.h"
 #include "core/tangent_space.h"
 #include "core_test_util.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <gtest/gtest.h>
 #include <random>
 
@@ -236,6 +239,52 @@ TEST(TangentFrames, RandomMeshesAlwaysGetValidFrames) {
     }
     EXPECT_GT(splits, 100u); // the soups did exercise both paths
     EXPECT_GT(degenerate, 10u);
+}
+
+// The 8-lane AVX2 path (where this CPU has it) and the 4-lane path every other CPU takes must add the same
+// numbers in the same order: sums equal bit for bit, over random soups whose triangle counts leave short
+// last groups, with degenerate triangles and mirrored corners.
+TEST(TangentFrames, EightAndFourLanePassesGiveTheSameBits) {
+    std::mt19937 rng(7);
+    std::size_t left = 0, degenerate = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        Mesh mesh = randomMesh(rng);
+        for (bool vGrowsUp : {false, true}) {
+            CornerSums wide = accumulateCorners(mesh, vGrowsUp, CornerLanes::Widest);
+            CornerSums four = accumulateCorners(mesh, vGrowsUp, CornerLanes::Four);
+            ASSERT_EQ(wide.degenerateTriangles, four.degenerateTriangles) << trial;
+            ASSERT_EQ(wide.leftCorners, four.leftCorners) << trial;
+            ASSERT_EQ(wide.leftHanded.size(), four.leftHanded.size()) << trial;
+            auto sameBits = [](const std::vector<CornerSum>& a, const std::vector<CornerSum>& b) {
+                return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(CornerSum)) == 0;
+            };
+            ASSERT_TRUE(sameBits(wide.rightHanded, four.rightHanded)) << trial;
+            ASSERT_TRUE(sameBits(wide.leftHanded, four.leftHanded)) << trial;
+            left += std::size_t(std::count_if(wide.leftCorners.begin(), wide.leftCorners.end(), [](auto c) { return c != 0; }));
+            degenerate += wide.degenerateTriangles;
+            // Twin: the other uv origin flips every corner's handedness, so the comparison can tell passes apart.
+            if (!vGrowsUp && wide.degenerateTriangles < mesh.triangleCount()) {
+                CornerSums flipped = accumulateCorners(mesh, true, CornerLanes::Four);
+                ASSERT_NE(flipped.leftCorners, wide.leftCorners) << trial;
+            }
+        }
+    }
+    EXPECT_GT(left, 1000u);
+    EXPECT_GT(degenerate, 10u);
+}
+
+TEST(TangentFrames, AnIndexOutOfRangeIsRefusedInFullAndShortGroups) {
+    for (int triangles : {8, 9, 13}) {
+        Mesh mesh = makePlane(4);
+        mesh.indices.resize(3 * std::size_t(triangles));
+        for (int bad : {0, triangles - 1}) {
+            Mesh broken = mesh;
+            broken.indices[3 * std::size_t(bad) + 1] = std::uint32_t(mesh.vertices.size());
+            for (CornerLanes lanes : {CornerLanes::Widest, CornerLanes::Four})
+                EXPECT_THROW(accumulateCorners(broken, false, lanes), Error) << triangles << " " << bad;
+        }
+        EXPECT_NO_THROW(accumulateCorners(mesh, false)); // twin: the same mesh with every index in range
+    }
 }
 
 } // namespace
