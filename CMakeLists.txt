@@ -33,7 +33,10 @@ add_library(wrinkle_options INTERFACE)
 target_compile_options(wrinkle_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                  -Wno-sign-conversion -Wnon-virtual-dtor
                                                  # `VkFooInfo info{VK_STRUCTURE_TYPE_FOO}` zero-fills the rest on purpose
-                                                 -Wno-missing-field-initializers)
+                                                 -Wno-missing-field-initializers
+                                                 # one rounding per operation on every CPU: the SIMD
+                                                 # paths for AVX2/AVX-512 must give the baseline's bits
+                                                 -ffp-contract=off)
 # GCC 12 at -O3 reports std::string concatenation inside libstdc++ as overlapping memcpy (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(wrinkle_options INTERFACE -Wno-restrict)

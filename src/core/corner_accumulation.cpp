@@ -1,12 +1,15 @@
 // The triangle pass of the tangent builder (DESIGN.md "Per-vertex frame"; angle weights as MikkTSpace).
 // Triangles go through W at a time, one triangle per SIMD lane: gather the corners' vertices, measure
 // and weigh in lanes, then scatter each corner's contribution into its vertex's sum in triangle order.
-// The arithmetic is written once on GCC/Clang vector types (the Lanes templates below); it runs
-// 8 lanes wide with AVX2 gathers where the CPU has them, 4 lanes wide with plain loads elsewhere. Both
-// perform the same IEEE operations per lane in the same order (no FMA contraction: the file's vector
-// code has none to contract), so they give the same bits (tested). Choices are bit masks, never `?:`
-// on floats, and there are no libm calls: atan2 and 1/sqrt are polynomial and Newton approximations.
+// The arithmetic is written once on GCC/Clang vector types (simd_lanes.h); it runs 8 lanes wide with
+// AVX2 where the CPU has it, 4 wide elsewhere. Every width performs the same IEEE
+// operations per lane in the same order (the build turns FMA contraction off), and the scatter adds in
+// triangle order, so all give the same bits (tested). Choices are bit masks, never `?:` on floats, and
+// there are no libm calls: atan2 and 1/sqrt are polynomial and Newton approximations.
 #include "core/corner_accumulation.h"
+
+#include "core/error.h"
+#include "core/simd_lanes.h"
 
 #include <algorithm>
 #include <bit>
@@ -15,42 +18,22 @@
 #include <cstring>
 #include <string>
 
-#include "core/error.h"
-
 #if defined(__x86_64__) && defined(__GNUC__)
-#define WRINKLE_CORNERS_AVX2 1
+#define WRINKLE_CORNERS_X86 1
 #endif
-
-// 32-byte vector types in functions compiled for the baseline ISA: GCC warns that their ABI differs
-// from AVX code. None crosses a call boundary (everything below is inlined into one entry point).
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace wrinkle {
 namespace {
 
+using namespace lanes;
 constexpr float kPi = 3.14159265358979f;
-#define WRINKLE_LANE_INLINE [[gnu::always_inline]] inline
-
-// Spelled out per width: GCC drops vector_size on a dependent size.
-template <int W>
-struct Lanes;
-template <>
-struct Lanes<4> {
-    typedef float F __attribute__((vector_size(16)));
-    typedef std::int32_t I __attribute__((vector_size(16)));
-};
-template <>
-struct Lanes<8> {
-    typedef float F __attribute__((vector_size(32)));
-    typedef std::int32_t I __attribute__((vector_size(32)));
-};
 
 // One group of W triangles: their corners' vertex indices and attributes, one lane per triangle.
 template <int W>
 struct Group {
     using F = typename Lanes<W>::F;
-    const std::uint32_t* corners;    // 3 W vertex indices, triangle by triangle, in the mesh or in `spare`
-    std::uint32_t spare[3 * W];      // a short last group, its last triangle repeated in the unused lanes
+    const std::uint32_t* corners; // 3 W vertex indices, triangle by triangle, in the mesh or in `spare`
+    std::uint32_t spare[3 * W];   // a short last group, its last triangle repeated in the unused lanes
     F position[3][3], normal[3][3], uv[3][2]; // [corner][axis]
     std::uint32_t index(int k, int lane) const { return corners[3 * lane + k]; }
 };
@@ -59,58 +42,11 @@ struct Group {
 // a degenerate triangle.
 template <int W>
 struct Contributions {
-    typedef float Sum4 __attribute__((vector_size(16)));
-    Sum4 add[3][W];                       // [corner][lane]
-    alignas(4 * W) std::int32_t left[W];  // bit k: corner k has w = -1 (0 when not valid)
-    unsigned validLanes;                  // bit l: lane l's triangle is not degenerate
-    bool anyLeft;                         // some lane has a w = -1 corner
+    Float4 add[3][W];                    // [corner][lane]
+    alignas(4 * W) std::int32_t left[W]; // bit k: corner k has w = -1 (0 when not valid)
+    unsigned validLanes;                 // bit l: lane l's triangle is not degenerate
+    bool anyLeft;                        // some lane has a w = -1 corner
 };
-
-// The 4x4 transpose of four W-lane rows within each 128-bit half (unpack, then shuffle): for W = 8,
-// out[c] holds element c of each row in its low half and element c + 4 in its high half. Turns
-// vertices (rows) into attributes (lanes) and lanes of sums back into sums.
-template <int W>
-WRINKLE_LANE_INLINE void transposeQuads(const typename Lanes<W>::F (&in)[4], typename Lanes<W>::F (&out)[4]) {
-    using I = typename Lanes<W>::I;
-    I lo, hi, first, second;
-    if constexpr (W == 4) {
-        lo = I{0, 4, 1, 5}, hi = I{2, 6, 3, 7}, first = I{0, 1, 4, 5}, second = I{2, 3, 6, 7};
-    } else {
-        lo = I{0, 8, 1, 9, 4, 12, 5, 13}, hi = I{2, 10, 3, 11, 6, 14, 7, 15};
-        first = I{0, 1, 8, 9, 4, 5, 12, 13}, second = I{2, 3, 10, 11, 6, 7, 14, 15};
-    }
-    auto a = __builtin_shuffle(in[0], in[1], lo), b = __builtin_shuffle(in[0], in[1], hi);
-    auto c = __builtin_shuffle(in[2], in[3], lo), d = __builtin_shuffle(in[2], in[3], hi);
-    out[0] = __builtin_shuffle(a, c, first), out[1] = __builtin_shuffle(a, c, second);
-    out[2] = __builtin_shuffle(b, d, first), out[3] = __builtin_shuffle(b, d, second);
-}
-
-// Four W-lane rows (x, y, z, count) to W four-float sums.
-template <int W>
-WRINKLE_LANE_INLINE void transposeToSums(const typename Lanes<W>::F (&rows)[4],
-                                         typename Contributions<W>::Sum4* out) {
-    typename Lanes<W>::F sums[4];
-    transposeQuads<W>(rows, sums);
-    for (int r = 0; r < 4; ++r) {
-        std::memcpy(&out[r], &sums[r], 16);
-        if constexpr (W == 8) std::memcpy(&out[r + 4], reinterpret_cast<const char*>(&sums[r]) + 16, 16);
-    }
-}
-
-template <typename F, typename I>
-WRINKLE_LANE_INLINE F bitsAnd(F x, I mask) {
-    return F(I(x) & mask);
-}
-template <typename F>
-WRINKLE_LANE_INLINE F absolute(F x) {
-    using I = decltype(x < x);
-    return F(I(x) & 0x7fffffff);
-}
-template <typename F>
-WRINKLE_LANE_INLINE F signOf(F x) { // +1 or -1 by the sign bit (copysign(1, x))
-    using I = decltype(x < x);
-    return F((I(x) & std::int32_t(0x80000000u)) | 0x3f800000);
-}
 
 // atan2(y, x) for y > 0 within 1e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], unfolded by symmetry).
 template <typename F>
@@ -145,14 +81,16 @@ WRINKLE_LANE_INLINE void measure(const Group<W>& g, bool vGrowsUp, Contributions
     using I = typename Lanes<W>::I;
     const F(&p)[3][3] = g.position;
     F e1[3], e2[3], c21[3];
-    for (int a = 0; a < 3; ++a) e1[a] = p[1][a] - p[0][a], e2[a] = p[2][a] - p[0][a], c21[a] = p[1][a] - p[2][a];
+    for (int a = 0; a < 3; ++a)
+        e1[a] = p[1][a] - p[0][a], e2[a] = p[2][a] - p[0][a], c21[a] = p[1][a] - p[2][a];
     F d1u = g.uv[1][0] - g.uv[0][0], d1v = g.uv[1][1] - g.uv[0][1];
     F d2u = g.uv[2][0] - g.uv[0][0], d2v = g.uv[2][1] - g.uv[0][1];
     F face[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
     F detA = d1u * d2v, detB = d2u * d1v, det = detA - detB;
     F s = signOf(det);
     F t[3]; // dP/du * |det|: the direction of dP/du
-    for (int a = 0; a < 3; ++a) t[a] = (d2v * e1[a] - d1v * e2[a]) * s;
+    for (int a = 0; a < 3; ++a)
+        t[a] = (d2v * e1[a] - d1v * e2[a]) * s;
     auto dot = [](const F* u, const F* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
     F faceLength2 = dot(face, face), tangentLength2 = dot(t, t);
     // Zero area (sin of the angle at corner 0 below 1e-6, or NaN), collinear uvs, or an overflow.
@@ -174,13 +112,14 @@ WRINKLE_LANE_INLINE void measure(const Group<W>& g, bool vGrowsUp, Contributions
         left |= ~(negativeDet ^ against) & (1 << k); // w = -1 unless exactly one of the two flips it
         const F rows[4] = {bitsAnd(weight[k] * t[0], valid), bitsAnd(weight[k] * t[1], valid),
                            bitsAnd(weight[k] * t[2], valid), bitsAnd(F{} + 1.0f, valid)};
-        transposeToSums<W>(rows, out.add[k]);
+        transposeToFours<W>(rows, out.add[k]);
     }
     I leftBits = left & valid;
     std::memcpy(out.left, &leftBits, sizeof leftBits);
     I anyLeft = leftBits;
     out.validLanes = 0;
-    for (int l = 0; l < W; ++l) anyLeft[0] |= anyLeft[l], out.validLanes |= unsigned(valid[l] & 1) << l;
+    for (int l = 0; l < W; ++l)
+        anyLeft[0] |= anyLeft[l], out.validLanes |= unsigned(valid[l] & 1) << l;
     out.anyLeft = anyLeft[0] != 0;
 }
 
@@ -193,7 +132,8 @@ struct ScatterTargets {
     std::uint8_t* leftCorners;
     std::size_t degenerate = 0;
 
-    explicit ScatterTargets(CornerSums& s) : sums(s), right(s.rightHanded.data()), leftCorners(s.leftCorners.data()) {}
+    explicit ScatterTargets(CornerSums& s)
+        : sums(s), right(s.rightHanded.data()), leftCorners(s.leftCorners.data()) {}
     void allocateLeft() {
         sums.leftHanded.assign(sums.rightHanded.size(), CornerSum(0.0f));
         left = sums.leftHanded.data();
@@ -206,10 +146,9 @@ struct ScatterTargets {
 template <int W>
 WRINKLE_LANE_INLINE void scatter(const Group<W>& g, const Contributions<W>& c, int lanes, std::size_t first,
                                  ScatterTargets& to) {
-    using Sum4 = typename Contributions<W>::Sum4;
     auto add = [&](CornerSum* sums, int k, int l) {
         CornerSum* sum = sums + g.index(k, l);
-        Sum4 now;
+        Float4 now;
         std::memcpy(&now, sum, sizeof now);
         now += c.add[k][l];
         std::memcpy(sum, &now, sizeof now);
@@ -217,14 +156,16 @@ WRINKLE_LANE_INLINE void scatter(const Group<W>& g, const Contributions<W>& c, i
     to.degenerate += std::size_t(std::popcount(~c.validLanes & ((1u << lanes) - 1u)));
     if (!c.anyLeft) { // the common case: every corner goes to the w = +1 sums (degenerate ones add zero)
         for (int l = 0; l < lanes; ++l)
-            for (int k = 0; k < 3; ++k) add(to.right, k, l);
+            for (int k = 0; k < 3; ++k)
+                add(to.right, k, l);
         return;
     }
     if (to.left == nullptr) to.allocateLeft();
     for (int l = 0; l < lanes; ++l) {
         const auto left = std::uint32_t(c.left[l]);
         to.leftCorners[first + std::size_t(l)] = std::uint8_t(left);
-        for (int k = 0; k < 3; ++k) add((left >> k & 1u) != 0 ? to.left : to.right, k, l);
+        for (int k = 0; k < 3; ++k)
+            add((left >> k & 1u) != 0 ? to.left : to.right, k, l);
     }
 }
 
@@ -239,11 +180,13 @@ template <int W>
 WRINKLE_LANE_INLINE void loadIndices(const Mesh& mesh, std::size_t first, int lanes, Group<W>& g) {
     g.corners = mesh.indices.data() + 3 * first;
     if (lanes < W) {
-        for (int i = 0; i < 3 * W; ++i) g.spare[i] = g.corners[i < 3 * lanes ? i : 3 * (lanes - 1) + i % 3];
+        for (int i = 0; i < 3 * W; ++i)
+            g.spare[i] = g.corners[i < 3 * lanes ? i : 3 * (lanes - 1) + i % 3];
         g.corners = g.spare;
     }
     std::uint32_t largest = 0;
-    for (int i = 0; i < 3 * W; ++i) largest = largest > g.corners[i] ? largest : g.corners[i];
+    for (int i = 0; i < 3 * W; ++i)
+        largest = largest > g.corners[i] ? largest : g.corners[i];
     if (largest >= mesh.vertices.size()) throwIndexOutOfRange(largest, mesh.vertices.size());
 }
 
@@ -258,22 +201,18 @@ WRINKLE_LANE_INLINE void loadCorners(const Mesh& mesh, Group<W>& g) {
     for (int k = 0; k < 3; ++k) {
         F head[4], tail[4]; // floats 0-3 (position, normal.x) and 4-7 (normal.yz, uv) of each vertex
         for (int i = 0; i < 4; ++i) {
-            const char* v = base + std::size_t(g.index(k, i)) * sizeof(Vertex);
-            if constexpr (W == 4) {
-                std::memcpy(&head[i], v, 16);
-                std::memcpy(&tail[i], v + 16, 16);
-            } else { // whole registers: halves written to memory and read back as one would stall forwarding
-                const char* w = base + std::size_t(g.index(k, i + 4)) * sizeof(Vertex);
-                using F4 = typename Lanes<4>::F;
-                F4 a, b, c, d;
-                std::memcpy(&a, v, 16), std::memcpy(&b, w, 16), std::memcpy(&c, v + 16, 16), std::memcpy(&d, w + 16, 16);
-                head[i] = __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
-                tail[i] = __builtin_shufflevector(c, d, 0, 1, 2, 3, 4, 5, 6, 7);
-            }
+            const char* vertex[W / 4];
+            for (int q = 0; q < W / 4; ++q)
+                vertex[q] = base + std::size_t(g.index(k, i + 4 * q)) * sizeof(Vertex);
+            head[i] = loadQuarters<W>(vertex);
+            for (const char*& v : vertex)
+                v += 16;
+            tail[i] = loadQuarters<W>(vertex);
         }
         F columns[4];
         transposeQuads<W>(head, columns);
-        for (int a = 0; a < 3; ++a) g.position[k][a] = columns[a];
+        for (int a = 0; a < 3; ++a)
+            g.position[k][a] = columns[a];
         g.normal[k][0] = columns[3];
         transposeQuads<W>(tail, columns);
         g.normal[k][1] = columns[0], g.normal[k][2] = columns[1];
@@ -299,8 +238,9 @@ void accumulateFourLanes(const Mesh& mesh, bool vGrowsUp, CornerSums& sums) {
     accumulateGroups<4>(mesh, vGrowsUp, sums);
 }
 
-#if WRINKLE_CORNERS_AVX2
-// The same code, 8 lanes wide in AVX2 registers.
+#if WRINKLE_CORNERS_X86
+// The same code, 8 lanes wide in AVX2 registers. (16 lanes in AVX-512 ones measured twice as slow as
+// 8 here, 96-124 ms against 50 for the 1M-vertex sphere's triangle pass, and was dropped.)
 [[gnu::target("avx2")]] void accumulateEightLanes(const Mesh& mesh, bool vGrowsUp, CornerSums& sums) {
     accumulateGroups<8>(mesh, vGrowsUp, sums);
 }
@@ -313,12 +253,9 @@ CornerSums accumulateCorners(const Mesh& mesh, bool vGrowsUp, CornerLanes lanes)
     sums.rightHanded.assign(mesh.vertices.size(), CornerSum(0.0f));
     sums.leftCorners.assign(mesh.triangleCount(), 0);
     if (mesh.triangleCount() == 0) return sums;
-#if WRINKLE_CORNERS_AVX2
+#if WRINKLE_CORNERS_X86
     static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (lanes == CornerLanes::Widest && avx2) {
-        accumulateEightLanes(mesh, vGrowsUp, sums);
-        return sums;
-    }
+    if (lanes == CornerLanes::Eight && avx2) return accumulateEightLanes(mesh, vGrowsUp, sums), sums;
 #endif
     (void)lanes;
     accumulateFourLanes(mesh, vGrowsUp, sums);

@@ -2,11 +2,11 @@
 // corner angle, added to each corner's vertex in the sum of that corner's handedness. Internal to core.
 #pragma once
 
+#include "core/mesh.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include "core/mesh.h"
 
 namespace wrinkle {
 
@@ -21,12 +21,12 @@ struct CornerSums {
     std::size_t degenerateTriangles = 0;
 };
 
-// Widest: 8 lanes with AVX2 gathers where the CPU has them; Four: 4 lanes with plain loads (the path
-// every other CPU takes). Both give the same bits.
-enum class CornerLanes { Widest, Four };
+// How many triangles at a time: Eight with AVX2 where the CPU has it (else 4), Four the path every other
+// CPU takes. Both give the same bits.
+enum class CornerLanes { Eight, Four };
 
 // Handedness per corner: w = sign(dot(cross(N, T), bitangent)), bitangent = -dP/dv, or +dP/dv when
 // vGrowsUp. Reads the mesh only; throws Error on an index out of range.
-CornerSums accumulateCorners(const Mesh& mesh, bool vGrowsUp, CornerLanes lanes = CornerLanes::Widest);
+CornerSums accumulateCorners(const Mesh& mesh, bool vGrowsUp, CornerLanes lanes = CornerLanes::Eight);
 
 } // namespace wrinkle

@@ -4,12 +4,12 @@
 // Internal to height_to_normal.cpp.
 #pragma once
 
+#include "core/height_to_normal_kernels.h"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
-
-#include "core/height_to_normal_kernels.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -29,11 +29,12 @@ class GradientTable {
     GradientTable(float kx, float ky, bool simd, ChunkScratch& s) : codes_(std::size_t(kSide) * kSide) {
         // Rows whose differences are dx = i - kReach across the chunk and dy = the table row's value.
         std::array<float, kSide + 2> above{}, centre{}, below{};
-        for (int i = 0; i < kSide; ++i) centre[std::size_t(i) + 2] = centre[std::size_t(i)] + float(i - kReach);
+        for (int i = 0; i < kSide; ++i)
+            centre[std::size_t(i) + 2] = centre[std::size_t(i)] + float(i - kReach);
         for (int dy = -kReach; dy <= kReach; ++dy) {
             above.fill(float(dy));
-            normalsOfChunk<HeightFilter::Central, true>(above.data(), centre.data(), below.data(), kSide, kx, ky,
-                                                        simd, s);
+            normalsOfChunk<HeightFilter::Central, true>(above.data(), centre.data(), below.data(), kSide, kx,
+                                                        ky, simd, s);
             std::copy_n(s.packed.begin(), kSide, codes_.begin() + std::ptrdiff_t(dy + kReach) * kSide);
         }
     }
@@ -55,11 +56,14 @@ class GradientTable {
 
   private:
     // Out of line: inlined into the band loop it ran out of registers and spilled.
-    [[gnu::noinline]] static void lookUpPlain(const std::uint8_t* a, const std::uint8_t* c, const std::uint8_t* b,
-                                              int begin, int n, const std::uint32_t* zero, ChunkScratch& s) {
+    [[gnu::noinline]] static void lookUpPlain(const std::uint8_t* a, const std::uint8_t* c,
+                                              const std::uint8_t* b, int begin, int n,
+                                              const std::uint32_t* zero, ChunkScratch& s) {
         for (int i = begin; i < n; ++i)
-            s.packed[std::size_t(i)] = zero[(int(a[i + 1]) - int(b[i + 1])) * kSide + int(c[i + 2]) - int(c[i])];
-        interleave8(n - begin, s.rgb.data() + 3 * begin, [p = s.packed.data() + begin](int i) { return p[i]; });
+            s.packed[std::size_t(i)] =
+                zero[(int(a[i + 1]) - int(b[i + 1])) * kSide + int(c[i + 2]) - int(c[i])];
+        interleave8(n - begin, s.rgb.data() + 3 * begin,
+                    [p = s.packed.data() + begin](int i) { return p[i]; });
     }
 
 #if WRINKLE_H2N_AVX2
@@ -83,7 +87,8 @@ class GradientTable {
                 _mm256_i32gather_epi32(reinterpret_cast<const int*>(zero), _mm256_add_epi32(row, dx), 4);
             const __m256i packed = _mm256_shuffle_epi8(texels, pack);
             _mm_storeu_si128(reinterpret_cast<__m128i*>(rgb + 3 * i), _mm256_castsi256_si128(packed));
-            _mm_storeu_si128(reinterpret_cast<__m128i*>(rgb + 3 * i + 12), _mm256_extracti128_si256(packed, 1));
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(rgb + 3 * i + 12),
+                             _mm256_extracti128_si256(packed, 1));
         }
         return i;
     }

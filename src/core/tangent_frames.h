@@ -19,6 +19,9 @@ struct TangentFrameOptions {
     // Mesh::hasTangents && keepSuppliedTangents: leave the mesh untouched (a glTF file's TANGENT wins).
     bool keepSuppliedTangents = false;
     UvOrigin uvOrigin = UvOrigin::TopLeft;
+    // false: 4 SIMD lanes, the path every CPU has, instead of 8 where the CPU has AVX2 (tests check
+    // both give the same bits).
+    bool widestSimd = true;
 };
 
 struct TangentFrameStats {

@@ -241,16 +241,16 @@ TEST(TangentFrames, RandomMeshesAlwaysGetValidFrames) {
     EXPECT_GT(degenerate, 10u);
 }
 
-// The 8-lane AVX2 path (where this CPU has it) and the 4-lane path every other CPU takes must add the same
-// numbers in the same order: sums equal bit for bit, over random soups whose triangle counts leave short
-// last groups, with degenerate triangles and mirrored corners.
+// The 8-lane AVX2 paths (where this CPU has them) and the 4-lane ones every other CPU takes must do the
+// same operations in the same order: sums and frames equal bit for bit, over random soups whose triangle
+// counts leave short last groups, with degenerate triangles and mirrored corners.
 TEST(TangentFrames, EightAndFourLanePassesGiveTheSameBits) {
     std::mt19937 rng(7);
     std::size_t left = 0, degenerate = 0;
     for (int trial = 0; trial < 200; ++trial) {
         Mesh mesh = randomMesh(rng);
         for (bool vGrowsUp : {false, true}) {
-            CornerSums wide = accumulateCorners(mesh, vGrowsUp, CornerLanes::Widest);
+            CornerSums wide = accumulateCorners(mesh, vGrowsUp, CornerLanes::Eight);
             CornerSums four = accumulateCorners(mesh, vGrowsUp, CornerLanes::Four);
             ASSERT_EQ(wide.degenerateTriangles, four.degenerateTriangles) << trial;
             ASSERT_EQ(wide.leftCorners, four.leftCorners) << trial;
@@ -260,8 +260,22 @@ TEST(TangentFrames, EightAndFourLanePassesGiveTheSameBits) {
             };
             ASSERT_TRUE(sameBits(wide.rightHanded, four.rightHanded)) << trial;
             ASSERT_TRUE(sameBits(wide.leftHanded, four.leftHanded)) << trial;
-            left += std::size_t(std::count_if(wide.leftCorners.begin(), wide.leftCorners.end(), [](auto c) { return c != 0; }));
+            left += std::size_t(std::count_if(wide.leftCorners.begin(), wide.leftCorners.end(),
+                                              [](std::uint8_t c) { return c != 0; }));
             degenerate += wide.degenerateTriangles;
+            // The whole builder, vertex pass included.
+            TangentFrameOptions options;
+            options.uvOrigin = vGrowsUp ? UvOrigin::BottomLeft : UvOrigin::TopLeft;
+            Mesh wideMesh = mesh, fourMesh = mesh;
+            buildTangentFrames(wideMesh, options);
+            options.widestSimd = false;
+            buildTangentFrames(fourMesh, options);
+            ASSERT_EQ(wideMesh.indices, fourMesh.indices) << trial;
+            ASSERT_EQ(wideMesh.vertices.size(), fourMesh.vertices.size()) << trial;
+            ASSERT_EQ(std::memcmp(wideMesh.vertices.data(), fourMesh.vertices.data(),
+                                  wideMesh.vertices.size() * sizeof(Vertex)),
+                      0)
+                << trial;
             // Twin: the other uv origin flips every corner's handedness, so the comparison can tell passes apart.
             if (!vGrowsUp && wide.degenerateTriangles < mesh.triangleCount()) {
                 CornerSums flipped = accumulateCorners(mesh, true, CornerLanes::Four);
@@ -280,7 +294,7 @@ TEST(TangentFrames, AnIndexOutOfRangeIsRefusedInFullAndShortGroups) {
         for (int bad : {0, triangles - 1}) {
             Mesh broken = mesh;
             broken.indices[3 * std::size_t(bad) + 1] = std::uint32_t(mesh.vertices.size());
-            for (CornerLanes lanes : {CornerLanes::Widest, CornerLanes::Four})
+            for (CornerLanes lanes : {CornerLanes::Eight, CornerLanes::Four})
                 EXPECT_THROW(accumulateCorners(broken, false, lanes), Error) << triangles << " " << bad;
         }
         EXPECT_NO_THROW(accumulateCorners(mesh, false)); // twin: the same mesh with every index in range

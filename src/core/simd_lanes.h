@@ -1,0 +1,101 @@
+// SIMD lanes for the tangent builder's passes (internal to core): GCC/Clang vector types of W floats,
+// W = 4 (baseline SSE2, or any target) or 8 (AVX2), and the few shuffles the passes need.
+// Code written on them compiles for every width; the passes instantiate it inside functions compiled
+// for the wider targets and pick one at run time. Everything here is always_inline, so no out-of-line
+// copy built for one target can be linked into another.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+// Vector types wider than the baseline ISA in baseline-compiled templates: GCC warns that their ABI
+// differs from AVX code. None crosses a call boundary: everything is inlined into the pass's entry point.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+#define WRINKLE_LANE_INLINE [[gnu::always_inline]] inline
+
+namespace wrinkle::lanes {
+
+// Spelled out per width: GCC drops vector_size on a dependent size.
+template <int W>
+struct Lanes;
+template <>
+struct Lanes<4> {
+    typedef float F __attribute__((vector_size(16)));
+    typedef std::int32_t I __attribute__((vector_size(16)));
+};
+template <>
+struct Lanes<8> {
+    typedef float F __attribute__((vector_size(32)));
+    typedef std::int32_t I __attribute__((vector_size(32)));
+};
+
+using Float4 = Lanes<4>::F;
+
+template <typename F, typename I>
+WRINKLE_LANE_INLINE F bitsAnd(F x, I mask) {
+    return F(I(x) & mask);
+}
+template <typename F>
+WRINKLE_LANE_INLINE F absolute(F x) {
+    using I = decltype(x < x);
+    return F(I(x) & 0x7fffffff);
+}
+template <typename F>
+WRINKLE_LANE_INLINE F signOf(F x) { // +1 or -1 by the sign bit (copysign(1, x))
+    using I = decltype(x < x);
+    return F((I(x) & std::int32_t(0x80000000u)) | 0x3f800000);
+}
+template <typename F, typename I>
+WRINKLE_LANE_INLINE F select(I mask, F yes, F no) {
+    return F((I(yes) & mask) | (I(no) & ~mask));
+}
+
+// W lanes from W / 4 loads of 4 floats: quarter q of the result is the 16 bytes at at[q].
+template <int W>
+WRINKLE_LANE_INLINE typename Lanes<W>::F loadQuarters(const char* const (&at)[W / 4]) {
+    Float4 q[W / 4];
+    for (int i = 0; i < W / 4; ++i)
+        std::memcpy(&q[i], at[i], 16);
+    if constexpr (W == 4) return q[0];
+    // Joined in registers: quarters written to memory and read back as one would stall store forwarding.
+    else
+        return __builtin_shufflevector(q[0], q[1], 0, 1, 2, 3, 4, 5, 6, 7);
+}
+
+// The 16 bytes of quarter q.
+template <typename F>
+WRINKLE_LANE_INLINE void storeQuarter(const F& v, int q, void* to) {
+    std::memcpy(to, reinterpret_cast<const char*>(&v) + 16 * q, 16);
+}
+
+// The 4x4 transpose of four W-lane rows within each 128-bit quarter (unpack, then shuffle): out[c] holds
+// element c of each row in each quarter. Turns vertices loaded by loadQuarters (rows) into attributes
+// (lanes), and lanes of sums back into sums.
+template <int W>
+WRINKLE_LANE_INLINE void transposeQuads(const typename Lanes<W>::F (&in)[4], typename Lanes<W>::F (&out)[4]) {
+    using I = typename Lanes<W>::I;
+    I lo, hi, first, second;
+    if constexpr (W == 4) {
+        lo = I{0, 4, 1, 5}, hi = I{2, 6, 3, 7}, first = I{0, 1, 4, 5}, second = I{2, 3, 6, 7};
+    } else {
+        lo = I{0, 8, 1, 9, 4, 12, 5, 13}, hi = I{2, 10, 3, 11, 6, 14, 7, 15};
+        first = I{0, 1, 8, 9, 4, 5, 12, 13}, second = I{2, 3, 10, 11, 6, 7, 14, 15};
+    }
+    auto a = __builtin_shuffle(in[0], in[1], lo), b = __builtin_shuffle(in[0], in[1], hi);
+    auto c = __builtin_shuffle(in[2], in[3], lo), d = __builtin_shuffle(in[2], in[3], hi);
+    out[0] = __builtin_shuffle(a, c, first), out[1] = __builtin_shuffle(a, c, second);
+    out[2] = __builtin_shuffle(b, d, first), out[3] = __builtin_shuffle(b, d, second);
+}
+
+// Four W-lane rows (x, y, z, w) to W four-float vectors, one per lane: out[l] = (x[l], y[l], z[l], w[l]).
+template <int W>
+WRINKLE_LANE_INLINE void transposeToFours(const typename Lanes<W>::F (&rows)[4], Float4* out) {
+    typename Lanes<W>::F fours[4];
+    transposeQuads<W>(rows, fours);
+    for (int q = 0; q < W / 4; ++q)
+        for (int r = 0; r < 4; ++r)
+            storeQuarter(fours[r], q, &out[4 * q + r]);
+}
+
+} // namespace wrinkle::lanes
