@@ -135,7 +135,7 @@ struct ScatterTargets {
     explicit ScatterTargets(CornerSums& s)
         : sums(s), right(s.rightHanded.data()), leftCorners(s.leftCorners.data()) {}
     void allocateLeft() {
-        sums.leftHanded.assign(sums.rightHanded.size(), CornerSum(0.0f));
+        sums.leftHanded = ZeroedArray<CornerSum>(sums.rightHanded.size());
         left = sums.leftHanded.data();
     }
     ~ScatterTargets() { sums.degenerateTriangles += degenerate; }
@@ -250,12 +250,15 @@ void accumulateFourLanes(const Mesh& mesh, bool vGrowsUp, CornerSums& sums) {
 
 CornerSums accumulateCorners(const Mesh& mesh, bool vGrowsUp, CornerLanes lanes) {
     CornerSums sums;
-    sums.rightHanded.assign(mesh.vertices.size(), CornerSum(0.0f));
-    sums.leftCorners.assign(mesh.triangleCount(), 0);
+    sums.rightHanded = ZeroedArray<CornerSum>(mesh.vertices.size());
+    sums.leftCorners = ZeroedArray<std::uint8_t>(mesh.triangleCount());
     if (mesh.triangleCount() == 0) return sums;
 #if WRINKLE_CORNERS_X86
     static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (lanes == CornerLanes::Eight && avx2) return accumulateEightLanes(mesh, vGrowsUp, sums), sums;
+    if (lanes == CornerLanes::Eight && avx2) {
+        accumulateEightLanes(mesh, vGrowsUp, sums);
+        return sums;
+    }
 #endif
     (void)lanes;
     accumulateFourLanes(mesh, vGrowsUp, sums);

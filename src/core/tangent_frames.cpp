@@ -153,7 +153,7 @@ TangentFrameStats buildTangentFrames(Mesh& mesh, const TangentFrameOptions& opti
         acc = accumulateCorners(mesh, options.uvOrigin == UvOrigin::BottomLeft,
                                 options.widestSimd ? CornerLanes::Eight : CornerLanes::Four);
     } else { // no uvs: nothing defines a tangent, every vertex gets the fallback
-        acc.rightHanded.assign(mesh.vertices.size(), CornerSum(0.0f));
+        acc.rightHanded = ZeroedArray<CornerSum>(mesh.vertices.size());
         acc.degenerateTriangles = mesh.triangleCount();
     }
     stats.degenerateTriangles = acc.degenerateTriangles;

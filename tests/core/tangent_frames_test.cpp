@@ -253,13 +253,10 @@ TEST(TangentFrames, EightAndFourLanePassesGiveTheSameBits) {
             CornerSums wide = accumulateCorners(mesh, vGrowsUp, CornerLanes::Eight);
             CornerSums four = accumulateCorners(mesh, vGrowsUp, CornerLanes::Four);
             ASSERT_EQ(wide.degenerateTriangles, four.degenerateTriangles) << trial;
-            ASSERT_EQ(wide.leftCorners, four.leftCorners) << trial;
+            ASSERT_TRUE(wide.leftCorners == four.leftCorners) << trial;
             ASSERT_EQ(wide.leftHanded.size(), four.leftHanded.size()) << trial;
-            auto sameBits = [](const std::vector<CornerSum>& a, const std::vector<CornerSum>& b) {
-                return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(CornerSum)) == 0;
-            };
-            ASSERT_TRUE(sameBits(wide.rightHanded, four.rightHanded)) << trial;
-            ASSERT_TRUE(sameBits(wide.leftHanded, four.leftHanded)) << trial;
+            ASSERT_TRUE(wide.rightHanded == four.rightHanded) << trial; // the same bytes
+            ASSERT_TRUE(wide.leftHanded == four.leftHanded) << trial;
             left += std::size_t(std::count_if(wide.leftCorners.begin(), wide.leftCorners.end(),
                                               [](std::uint8_t c) { return c != 0; }));
             degenerate += wide.degenerateTriangles;
@@ -279,7 +276,7 @@ TEST(TangentFrames, EightAndFourLanePassesGiveTheSameBits) {
             // Twin: the other uv origin flips every corner's handedness, so the comparison can tell passes apart.
             if (!vGrowsUp && wide.degenerateTriangles < mesh.triangleCount()) {
                 CornerSums flipped = accumulateCorners(mesh, true, CornerLanes::Four);
-                ASSERT_NE(flipped.leftCorners, wide.leftCorners) << trial;
+                ASSERT_FALSE(flipped.leftCorners == wide.leftCorners) << trial;
             }
         }
     }
