@@ -35,8 +35,10 @@ target_compile_options(wrinkle_options INTERFACE -Wall -Wextra -Wpedantic -Wshad
                                                  # `VkFooInfo info{VK_STRUCTURE_TYPE_FOO}` zero-fills the rest on purpose
                                                  -Wno-missing-field-initializers
                                                  # one rounding per operation on every CPU: the SIMD
-                                                 # paths for AVX2/AVX-512 must give the baseline's bits
-                                                 -ffp-contract=off)
+                                                 # paths for AVX2 must give the baseline's bits
+                                                 -ffp-contract=off
+                                                 # nothing reads errno after maths: sqrt in SIMD loops
+                                                 -fno-math-errno)
 # GCC 12 at -O3 reports std::string concatenation inside libstdc++ as overlapping memcpy (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(wrinkle_options INTERFACE -Wno-restrict)
