@@ -65,8 +65,8 @@ WRINKLE_LANE_INLINE F approximateAtan2(F y, F x) {
 // rougher, still finite and positive, weight.
 template <typename F>
 WRINKLE_LANE_INLINE F approximateInverseSqrt(F x) {
-    using I = decltype(x < x);
-    F y = F(0x5f375a86 - (I(x) >> 1)); // x > 0: the arithmetic shift is the logical one
+    using U = typename Lanes<sizeof(F) / 4>::U; // unsigned: a degenerate lane's -NaN must not overflow
+    F y = F(0x5f375a86u - (U(x) >> 1));
     y *= 1.5f - 0.5f * x * y * y;
     return y * (1.5f - 0.5f * x * y * y);
 }
@@ -91,24 +91,23 @@ WRINKLE_LANE_INLINE void measure(const Group<W>& g, bool vGrowsUp, Contributions
     F t[3]; // dP/du * |det|: the direction of dP/du
     for (int a = 0; a < 3; ++a)
         t[a] = (d2v * e1[a] - d1v * e2[a]) * s;
-    auto dot = [](const F* u, const F* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
-    F faceLength2 = dot(face, face), tangentLength2 = dot(t, t);
+    F faceLength2 = dot3(face, face), tangentLength2 = dot3(t, t);
     // Zero area (sin of the angle at corner 0 below 1e-6, or NaN), collinear uvs, or an overflow.
-    I valid = (faceLength2 > 1e-12f * dot(e1, e1) * dot(e2, e2)) &
+    I valid = (faceLength2 > 1e-12f * dot3(e1, e1) * dot3(e2, e2)) &
               (absolute(detA - detB) > 1e-6f * (absolute(detA) + absolute(detB))) & (tangentLength2 > 0.0f) &
               (tangentLength2 < INFINITY);
     // Corner angles atan2(|e1 x e2|, edge dot): one cross product serves all three corners, no edge
     // needs normalising. Over |t|, so that each triangle adds its unit tangent times the angle.
     F faceLength = faceLength2 * approximateInverseSqrt(faceLength2);
     F perLength = approximateInverseSqrt(tangentLength2);
-    F angle0 = approximateAtan2(faceLength, dot(e1, e2));
-    F angle1 = approximateAtan2(faceLength, dot(e1, c21));
+    F angle0 = approximateAtan2(faceLength, dot3(e1, e2));
+    F angle1 = approximateAtan2(faceLength, dot3(e1, c21));
     F angle2 = kPi - angle0 - angle1;
     F weight[3] = {angle0 * perLength, angle1 * perLength, 0.5f * (angle2 + absolute(angle2)) * perLength};
     I negativeDet = (det < 0.0f) ^ (vGrowsUp ? I{} - 1 : I{});
     I left = I{};
     for (int k = 0; k < 3; ++k) {
-        I against = dot(g.normal[k], face) < 0.0f;
+        I against = dot3(g.normal[k], face) < 0.0f;
         left |= ~(negativeDet ^ against) & (1 << k); // w = -1 unless exactly one of the two flips it
         const F rows[4] = {bitsAnd(weight[k] * t[0], valid), bitsAnd(weight[k] * t[1], valid),
                            bitsAnd(weight[k] * t[2], valid), bitsAnd(F{} + 1.0f, valid)};

@@ -9,7 +9,9 @@
 #include <cstring>
 
 // Vector types wider than the baseline ISA in baseline-compiled templates: GCC warns that their ABI
-// differs from AVX code. None crosses a call boundary: everything is inlined into the pass's entry point.
+// differs from AVX code. None crosses a call boundary: every function taking or returning a vector by
+// value is WRINKLE_LANE_INLINE, inlined even at -O0, and lambdas never do (a lambda is an ordinary
+// call at -O0, compiled for the baseline: an 8-lane result returned from it reached AVX2 code as garbage).
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 #define WRINKLE_LANE_INLINE [[gnu::always_inline]] inline
@@ -23,11 +25,13 @@ template <>
 struct Lanes<4> {
     typedef float F __attribute__((vector_size(16)));
     typedef std::int32_t I __attribute__((vector_size(16)));
+    typedef std::uint32_t U __attribute__((vector_size(16)));
 };
 template <>
 struct Lanes<8> {
     typedef float F __attribute__((vector_size(32)));
     typedef std::int32_t I __attribute__((vector_size(32)));
+    typedef std::uint32_t U __attribute__((vector_size(32)));
 };
 
 using Float4 = Lanes<4>::F;
@@ -45,6 +49,10 @@ template <typename F>
 WRINKLE_LANE_INLINE F signOf(F x) { // +1 or -1 by the sign bit (copysign(1, x))
     using I = decltype(x < x);
     return F((I(x) & std::int32_t(0x80000000u)) | 0x3f800000);
+}
+template <typename F>
+WRINKLE_LANE_INLINE F dot3(const F (&u)[3], const F (&v)[3]) {
+    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
 }
 template <typename F, typename I>
 WRINKLE_LANE_INLINE F select(I mask, F yes, F no) {

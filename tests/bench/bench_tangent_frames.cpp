@@ -30,6 +30,19 @@ void BM_TangentFrames_UvSphere1M(benchmark::State& state) {
 }
 BENCHMARK(BM_TangentFrames_UvSphere1M)->Unit(benchmark::kMillisecond);
 
+// The 4-lane path a CPU without AVX2 takes (same bits).
+void BM_TangentFrames_UvSphere1M_FourLanes(benchmark::State& state) {
+    Mesh sphere = makeUvSphere(kGrid, kGrid);
+    TangentFrameOptions options;
+    options.widestSimd = false;
+    for (auto _ : state) {
+        TangentFrameStats stats = buildTangentFrames(sphere, options);
+        benchmark::DoNotOptimize(stats);
+    }
+    reportVertices(state, sphere);
+}
+BENCHMARK(BM_TangentFrames_UvSphere1M_FourLanes)->Unit(benchmark::kMillisecond);
+
 // A plane whose uv columns mirror with `period` columns: every mirror column is split. The copy of the
 // unsplit mesh before each run is not timed.
 Mesh mirroredPlane(int period) {
