@@ -77,7 +77,7 @@ bump_baked=$(mean_of "$work/bump.png" "$work/normalmap-tangent.png")
 echo "claims: tangent frames on the CPU"
 mverts="n/a"
 if [ -x "$build/tests/bench_tangent_frames" ]; then
-  mverts=$("$build/tests/bench_tangent_frames" --benchmark_filter=UvSphere1M --benchmark_repetitions=5 \
+  mverts=$("$build/tests/bench_tangent_frames" --benchmark_filter='UvSphere1M$' --benchmark_repetitions=5 \
     --benchmark_report_aggregates_only=true --benchmark_format=json 2>/dev/null |
     python3 -c "import json,sys; d=json.load(sys.stdin); print([f\"{b['items_per_second']/1e6:.1f}\" for b in d['benchmarks'] if b['name'].endswith('_median')][0])")
 fi
