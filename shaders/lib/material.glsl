@@ -9,9 +9,13 @@ layout(set = 1, binding = 0) uniform sampler2D baseColorMap; // _SRGB: sampling 
 layout(set = 1, binding = 1) uniform sampler2D normalMap;    // _UNORM: texel c in [0,1], n = c * 2 - 1
 layout(set = 1, binding = 2) uniform sampler2D heightMap;    // float: height in [0,1], white = high
 
+// HAS_BASE_TEXTURE is a define per pipeline: llvmpipe evaluates both sides of a branch, so a texture read
+// behind a uniform flag would cost every untextured fragment a sample.
 vec4 materialBaseColor(vec2 uv) {
     vec4 c = object.baseColor;
-    if ((int(object.maps.w) & WRINKLE_FLAG_HAS_BASE_TEXTURE) != 0) c *= texture(baseColorMap, uv);
+#ifdef HAS_BASE_TEXTURE
+    c *= texture(baseColorMap, uv);
+#endif
     return c;
 }
 

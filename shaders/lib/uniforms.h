@@ -29,6 +29,5 @@ WRINKLE_BLOCK_END(object)
 // Bits of maps.w.
 #define WRINKLE_FLAG_DOUBLE_SIDED 1
 #define WRINKLE_FLAG_ALPHA_MASK 2
-#define WRINKLE_FLAG_HAS_BASE_TEXTURE 4
 
 #endif

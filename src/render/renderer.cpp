@@ -32,8 +32,7 @@ ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, flo
     const Material& m = object.material;
     u.baseColor = glm::vec4(m.baseColor, 1.0f);
     u.surface = glm::vec4(m.metallic, m.roughness, m.specular, m.shininess);
-    int flags = (object.doubleSided ? WRINKLE_FLAG_DOUBLE_SIDED : 0) | (object.alphaMask ? WRINKLE_FLAG_ALPHA_MASK : 0) |
-                (object.maps.baseColor ? WRINKLE_FLAG_HAS_BASE_TEXTURE : 0);
+    int flags = (object.doubleSided ? WRINKLE_FLAG_DOUBLE_SIDED : 0) | (object.alphaMask ? WRINKLE_FLAG_ALPHA_MASK : 0);
     u.baseColor.a = object.alphaFactor;
     u.maps = glm::vec4(object.maps.normalScale, object.maps.heightStrength, object.alphaCutoff, float(flags));
     u.flatColor = glm::vec4(scene.flatColor, 1.0f);
@@ -67,10 +66,13 @@ Renderer::Renderer(const gpu::Context& context, gpu::ShaderCompiler& compiler)
 Renderer::~Renderer() { vkDeviceWaitIdle(context_.device()); }
 
 gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
-    const auto& [modeName, brdf, variantName, colorFormat, samples, doubleSided] = key;
+    const auto& [modeName, brdf, variantName, colorFormat, samples, doubleSided, baseTexture] = key;
     const ModeInfo& mode = findMode(modeName);
     const VariantInfo* variant = findVariant(variantName, modeName);
     auto defines = shaderDefines(mode, Brdf(brdf), variant);
+    // A define, not a uniform flag: llvmpipe runs both sides of a branch, so a flag-guarded texture read
+    // cost every untextured fragment a sample (fragment mode 5.0x flat with it, 2.0x without).
+    if (baseTexture) defines.emplace_back("HAS_BASE_TEXTURE");
     // Debug views write exact bytes; on a linear target they must not undo an sRGB encode.
     if (colorFormat != VK_FORMAT_R8G8B8A8_SRGB && colorFormat != VK_FORMAT_B8G8R8A8_SRGB)
         defines.emplace_back("LINEAR_TARGET");
@@ -90,8 +92,9 @@ gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
 }
 
 VkPipeline Renderer::pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
-                              bool doubleSided) {
-    PipelineKey key{settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples), doubleSided};
+                              bool doubleSided, bool baseTexture) {
+    PipelineKey key{settings.mode,      int(settings.brdf), settings.variant, int(colorFormat),
+                    int(samples),       doubleSided,        baseTexture};
     if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
     return pipelines_.emplace(key, buildPipeline(key)).first->second.get();
 }
@@ -110,7 +113,12 @@ std::optional<std::string> Renderer::reloadShaders() {
 }
 
 void Renderer::preparePipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples) {
-    pipeline(settings, colorFormat, samples, false);
+    for (bool baseTexture : {false, true}) pipeline(settings, colorFormat, samples, false, baseTexture);
+}
+
+VkPipeline Renderer::pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
+                              const SceneObject& object) {
+    return pipeline(settings, colorFormat, samples, object.doubleSided, object.maps.baseColor != nullptr);
 }
 
 const GpuMesh& Renderer::gpuMesh(const std::shared_ptr<const Mesh>& mesh) {
@@ -167,7 +175,7 @@ void Renderer::recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCo
         const SceneObject& object = scene.objects[i];
         if (mode.needsUvs && !object.mesh->hasUvs)
             throw Error("mode " + mode.name + " needs texture coordinates, and a mesh of this scene has none");
-        VkPipeline pipe = pipeline(settings, colorFormat, samples, object.doubleSided);
+        VkPipeline pipe = pipeline(settings, colorFormat, samples, object);
         if (pipe != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipe);
         VkDescriptorSet material = materials_.descriptorSet(object.maps, variant && variant->normalMapAsSrgb);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 1, 1, &material, 0, nullptr);
@@ -190,7 +198,7 @@ void Renderer::drawFrame(gpu::RenderTarget& target, const Scene& scene, const Dr
     const auto& desc = target.desc();
     VkFormat format = target.format();
     // Compile before recording: errors never leave a half-open command buffer.
-    for (const auto& object : scene.objects) pipeline(settings, format, desc.samples, object.doubleSided);
+    for (const auto& object : scene.objects) pipeline(settings, format, desc.samples, object);
     float aspect = float(desc.width) / float(desc.height);
     const float clear[4] = {float(WRINKLE_BACKGROUND_R), float(WRINKLE_BACKGROUND_G), float(WRINKLE_BACKGROUND_B),
                             1.0f};

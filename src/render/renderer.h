@@ -72,10 +72,13 @@ class Renderer {
         VkDescriptorSet set = VK_NULL_HANDLE;
         std::size_t capacity = 0; // objects
     };
-    using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool>;
+    // mode, brdf, variant, colour format, samples, double-sided, has a base-colour texture
+    using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool, bool>;
 
     VkPipeline pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
-                        bool doubleSided);
+                        bool doubleSided, bool baseTexture);
+    VkPipeline pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
+                        const SceneObject& object);
     gpu::Handle<VkPipeline> buildPipeline(const PipelineKey& key);
     const GpuMesh& gpuMesh(const std::shared_ptr<const Mesh>& mesh);
     UniformSlot& uniformSlot(uint32_t frameSlot, std::size_t objectCount);
