@@ -6,7 +6,7 @@
 // pixels at a time, in three passes that each stay in L1: gradient → normal (SIMD), encode (SIMD),
 // interleave into RGB (one unaligned 4-byte store per pixel for 8-bit output). 8-bit heights under the
 // central filter, on images large enough, look every texel up in a table of all 511² gradients instead
-// (height_to_normal_table.h): 4096² 8-bit on one core 96 -> 20 ms, same bits.
+// (height_to_normal_table.h): 4096² 8-bit on one core 70 -> 16 ms, same bits.
 #include "core/height_to_normal.h"
 
 #include <algorithm>
@@ -178,7 +178,8 @@ void convertAll(const Image<In>& height, Image<Out>& normal, const HeightToNorma
                   std::is_same_v<Out, std::uint8_t>) {
         const std::size_t texels = std::size_t(height.width) * std::size_t(height.height);
         const std::size_t entries = std::size_t(GradientTable::kSide) * GradientTable::kSide;
-        // Filling the table costs about as much as converting two texels per entry directly.
+        // Filling an entry costs what converting one texel directly does: with two texels per entry
+        // the table has paid for itself.
         if (options.lookup == GradientLookup::Always ||
             (options.lookup == GradientLookup::Auto && texels >= 2 * entries)) {
             ChunkScratch scratch;

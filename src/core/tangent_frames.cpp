@@ -67,7 +67,6 @@ WRINKLE_LANE_INLINE std::size_t writeTangentsInLanes(Mesh& mesh, const CornerSum
     using F = typename Lanes<W>::F;
     using I = typename Lanes<W>::I;
     const bool anyLeft = !acc.leftHanded.empty();
-    char* vertices = reinterpret_cast<char*>(mesh.vertices.data());
     auto rows = [](const auto* items, std::size_t first, std::size_t offset, F(&out)[4]) {
         F in[4];
         for (int i = 0; i < 4; ++i) {
@@ -109,8 +108,7 @@ WRINKLE_LANE_INLINE std::size_t writeTangentsInLanes(Mesh& mesh, const CornerSum
         for (int l = 0; l < W; ++l) {
             Vertex& vertex = mesh.vertices[v + std::size_t(l)];
             if (usable[l] != 0) {
-                std::memcpy(vertices + (v + std::size_t(l)) * sizeof(Vertex) + offsetof(Vertex, tangent),
-                            &tangents[l], 16);
+                std::memcpy(&vertex.tangent, &tangents[l], sizeof vertex.tangent);
             } else {
                 glm::vec3 s{sum[0][l], sum[1][l], sum[2][l]};
                 fallbacks += writeTangent(vertex, s, w[l]) ? 1 : 0;
@@ -167,7 +165,8 @@ TangentFrameStats buildTangentFrames(Mesh& mesh, const TangentFrameOptions& opti
     if (options.widestSimd && avx2)
         v = writeTangentsEightLanes(mesh, acc, originalCount, stats.fallbackVertices);
 #endif
-    if (v == 0) v = writeTangentsFourLanes(mesh, acc, originalCount, stats.fallbackVertices);
+    if (v == 0)
+        v = writeTangentsFourLanes(mesh, acc, originalCount, stats.fallbackVertices); // no AVX2 pass ran
     for (; v < originalCount; ++v) {
         // A split vertex keeps its w = +1 corners; only a vertex with no w = +1 corner gets the w = -1 frame.
         bool onlyLeft = anyLeftHanded && acc.rightHanded[v].w == 0.0f && acc.leftHanded[v].w > 0.0f;
