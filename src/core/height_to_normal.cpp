@@ -176,12 +176,10 @@ template <HeightFilter F, typename In, typename Out>
 void convertAll(const Image<In>& height, Image<Out>& normal, const HeightToNormalOptions& options) {
     if constexpr (F == HeightFilter::Central && std::is_same_v<In, std::uint8_t> &&
                   std::is_same_v<Out, std::uint8_t>) {
-        const std::size_t texels = std::size_t(height.width) * std::size_t(height.height);
-        const std::size_t entries = std::size_t(GradientTable::kSide) * GradientTable::kSide;
+        static_assert(GradientTable::kSide == 511, "usesGradientTable counts 511² entries");
         // Filling an entry costs what converting one texel directly does: with two texels per entry
         // the table has paid for itself.
-        if (options.lookup == GradientLookup::Always ||
-            (options.lookup == GradientLookup::Auto && texels >= 2 * entries)) {
+        if (usesGradientTable<In, Out>(height.width, height.height, options)) {
             ChunkScratch scratch;
             const auto [kx, ky] = gradientScale<F, In>(options);
             const GradientTable table(kx, ky, options.simd, scratch);

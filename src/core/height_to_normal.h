@@ -13,8 +13,10 @@
 // - Every filter is scaled so that a linear ramp gives the same slope whatever the filter.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include <glm/glm.hpp>
 
@@ -42,6 +44,17 @@ struct HeightToNormalOptions {
 };
 
 inline constexpr float kMaxStrength = 1.0e6f;
+
+// Whether heightToNormal<In, Out> looks texels up in the table of all 511² gradients: 8-bit heights in and
+// 8-bit texels out under the central filter, with lookup Always, or Auto on at least two texels per entry.
+template <typename In, typename Out>
+constexpr bool usesGradientTable(int width, int height, const HeightToNormalOptions& options) {
+    constexpr std::size_t kEntries = 511 * 511;
+    if constexpr (!std::is_same_v<In, std::uint8_t> || !std::is_same_v<Out, std::uint8_t>) return false;
+    if (options.filter != HeightFilter::Central || options.lookup == GradientLookup::Never) return false;
+    return options.lookup == GradientLookup::Always ||
+           std::size_t(width) * std::size_t(height) >= 2 * kEntries;
+}
 
 // Fills `normal` with a 3-channel (RGB = XYZ) normal map of the same size as `height`. `normal` is
 // reused when it already has that shape (no allocation). Integer heights are read as c / max, float

@@ -349,6 +349,12 @@ TEST(HeightToNormal, GradientTableGivesTheKernelsBitsUnderEveryOption) {
 TEST(HeightToNormal, LargeImagesUseTheTableByDefaultWithTheSameBits) {
     Image8 height = randomHeights(1024, 520, 13); // 532k texels: over the Auto threshold (2 x 511²)
     auto options = withOptions(4.0f);
+    ASSERT_TRUE((usesGradientTable<std::uint8_t, std::uint8_t>(1024, 520, options)));
+    // Twins: below the threshold, another filter, another output depth, or Never: computed texel by texel.
+    EXPECT_FALSE((usesGradientTable<std::uint8_t, std::uint8_t>(1024, 509, options)));
+    EXPECT_FALSE((usesGradientTable<std::uint8_t, std::uint16_t>(1024, 520, options)));
+    EXPECT_FALSE((usesGradientTable<std::uint16_t, std::uint8_t>(1024, 520, options)));
+    EXPECT_FALSE((usesGradientTable<std::uint8_t, std::uint8_t>(1024, 520, withOptions(4.0f, HeightFilter::Sobel))));
     auto automatic = heightToNormal<std::uint8_t>(height, options);
     options.lookup = GradientLookup::Never;
     EXPECT_EQ(automatic.pixels, heightToNormal<std::uint8_t>(height, options).pixels);
