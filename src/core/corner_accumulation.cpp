@@ -8,6 +8,7 @@
 // there are no libm calls: atan2 and 1/sqrt are polynomial and Newton approximations.
 #include "core/corner_accumulation.h"
 
+#include "core/cpu_features.h"
 #include "core/error.h"
 #include "core/simd_lanes.h"
 
@@ -17,10 +18,6 @@
 #include <cstddef>
 #include <cstring>
 #include <string>
-
-#if defined(__x86_64__) && defined(__GNUC__)
-#define WRINKLE_CORNERS_X86 1
-#endif
 
 namespace wrinkle {
 namespace {
@@ -237,7 +234,7 @@ void accumulateFourLanes(const Mesh& mesh, bool vGrowsUp, CornerSums& sums) {
     accumulateGroups<4>(mesh, vGrowsUp, sums);
 }
 
-#if WRINKLE_CORNERS_X86
+#if WRINKLE_X86_DISPATCH
 // The same code, 8 lanes wide in AVX2 registers. (16 lanes in AVX-512 ones measured twice as slow as
 // 8 here, 96-124 ms against 50 for the 1M-vertex sphere's triangle pass, and was dropped.)
 [[gnu::target("avx2")]] void accumulateEightLanes(const Mesh& mesh, bool vGrowsUp, CornerSums& sums) {
@@ -252,9 +249,8 @@ CornerSums accumulateCorners(const Mesh& mesh, bool vGrowsUp, CornerLanes lanes)
     sums.rightHanded = ZeroedArray<CornerSum>(mesh.vertices.size());
     sums.leftCorners = ZeroedArray<std::uint8_t>(mesh.triangleCount());
     if (mesh.triangleCount() == 0) return sums;
-#if WRINKLE_CORNERS_X86
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (lanes == CornerLanes::Eight && avx2) {
+#if WRINKLE_X86_DISPATCH
+    if (lanes == CornerLanes::Eight && cpuHasAvx2()) {
         accumulateEightLanes(mesh, vGrowsUp, sums);
         return sums;
     }

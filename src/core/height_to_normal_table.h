@@ -4,6 +4,7 @@
 // Internal to height_to_normal.cpp.
 #pragma once
 
+#include "core/cpu_features.h"
 #include "core/height_to_normal_kernels.h"
 
 #include <algorithm>
@@ -11,9 +12,8 @@
 #include <cstdint>
 #include <vector>
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if WRINKLE_X86_DISPATCH
 #include <immintrin.h>
-#define WRINKLE_H2N_AVX2 1
 #endif
 
 namespace wrinkle::h2n {
@@ -45,9 +45,8 @@ class GradientTable {
                 ChunkScratch& s) const {
         const std::uint32_t* zero = codes_.data() + kReach * kSide + kReach; // dx = dy = 0
         int done = 0;
-#if WRINKLE_H2N_AVX2
-        static const bool avx2 = __builtin_cpu_supports("avx2");
-        if (simd && avx2) done = lookUpAvx2(a, c, b, n, zero, s.rgb.data());
+#if WRINKLE_X86_DISPATCH
+        if (simd && cpuHasAvx2()) done = lookUpAvx2(a, c, b, n, zero, s.rgb.data());
 #else
         (void)simd;
 #endif
@@ -66,7 +65,7 @@ class GradientTable {
                     [p = s.packed.data() + begin](int i) { return p[i]; });
     }
 
-#if WRINKLE_H2N_AVX2
+#if WRINKLE_X86_DISPATCH
     [[gnu::target("avx2")]] static __m256i codesAt(const std::uint8_t* p) { // eight 8-bit codes as int32
         return _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
     }

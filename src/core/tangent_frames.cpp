@@ -5,6 +5,7 @@
 #include "core/tangent_frames.h"
 
 #include "core/corner_accumulation.h"
+#include "core/cpu_features.h"
 #include "core/error.h"
 #include "core/simd_lanes.h"
 
@@ -122,7 +123,7 @@ std::size_t writeTangentsFourLanes(Mesh& mesh, const CornerSums& acc, std::size_
                                    std::size_t& fallbacks) {
     return writeTangentsInLanes<4>(mesh, acc, end, fallbacks);
 }
-#if defined(__x86_64__) && defined(__GNUC__)
+#if WRINKLE_X86_DISPATCH
 [[gnu::target("avx2")]] std::size_t writeTangentsEightLanes(Mesh& mesh, const CornerSums& acc,
                                                             std::size_t end, std::size_t& fallbacks) {
     return writeTangentsInLanes<8>(mesh, acc, end, fallbacks);
@@ -160,9 +161,8 @@ TangentFrameStats buildTangentFrames(Mesh& mesh, const TangentFrameOptions& opti
     const bool anyLeftHanded = !acc.leftHanded.empty();
     if (anyLeftHanded) stats.splitVertices = splitMixedVertices(mesh, acc, stats.fallbackVertices);
     std::size_t v = 0;
-#if defined(__x86_64__) && defined(__GNUC__)
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (options.widestSimd && avx2)
+#if WRINKLE_X86_DISPATCH
+    if (options.widestSimd && cpuHasAvx2())
         v = writeTangentsEightLanes(mesh, acc, originalCount, stats.fallbackVertices);
 #endif
     if (v == 0)

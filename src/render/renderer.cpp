@@ -32,7 +32,8 @@ ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, flo
     const Material& m = object.material;
     u.baseColor = glm::vec4(m.baseColor, 1.0f);
     u.surface = glm::vec4(m.metallic, m.roughness, m.specular, m.shininess);
-    int flags = (object.doubleSided ? WRINKLE_FLAG_DOUBLE_SIDED : 0) | (object.alphaMask ? WRINKLE_FLAG_ALPHA_MASK : 0);
+    int flags = (object.doubleSided ? WRINKLE_FLAG_DOUBLE_SIDED : 0) |
+                (object.alphaMask ? WRINKLE_FLAG_ALPHA_MASK : 0);
     u.baseColor.a = object.alphaFactor;
     u.maps = glm::vec4(object.maps.normalScale, object.maps.heightStrength, object.alphaCutoff, float(flags));
     u.flatColor = glm::vec4(scene.flatColor, 1.0f);
@@ -71,7 +72,7 @@ gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
     const VariantInfo* variant = findVariant(variantName, modeName);
     auto defines = shaderDefines(mode, Brdf(brdf), variant);
     // A define, not a uniform flag: llvmpipe runs both sides of a branch, so a flag-guarded texture read
-    // cost every untextured fragment a sample (fragment mode 5.0x flat with it, 2.0x without).
+    // cost every untextured fragment a sample (fragment mode with --texture none: 2.6x flat, now 2.1x).
     if (baseTexture) defines.emplace_back("HAS_BASE_TEXTURE");
     // Debug views write exact bytes; on a linear target they must not undo an sRGB encode.
     if (colorFormat != VK_FORMAT_R8G8B8A8_SRGB && colorFormat != VK_FORMAT_B8G8R8A8_SRGB)

@@ -243,7 +243,8 @@ TEST(TangentFrames, RandomMeshesAlwaysGetValidFrames) {
 
 // The 8-lane AVX2 paths (where this CPU has them) and the 4-lane ones every other CPU takes must do the
 // same operations in the same order: sums and frames equal bit for bit, over random soups whose triangle
-// counts leave short last groups, with degenerate triangles and mirrored corners.
+// counts leave short last groups, with degenerate triangles and mirrored corners. (On a CPU without AVX2
+// both requests take the 4-lane path and this only checks that it is deterministic.)
 TEST(TangentFrames, EightAndFourLanePassesGiveTheSameBits) {
     std::mt19937 rng(7);
     std::size_t left = 0, degenerate = 0;
