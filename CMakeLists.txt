@@ -58,7 +58,7 @@ target_include_directories(wrinkle_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(wrinkle_options INTERFACE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
                                                      GLM_ENABLE_EXPERIMENTAL)
 
-# ---- one library per layer; arrows point one way: app -> render -> gpu -> core, io -> core, compare -> io
+# ---- one library per layer; arrows point one way: app -> viewer -> render -> gpu -> core, io -> core, compare -> io
 function(wrinkle_layer name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
   list(FILTER sources EXCLUDE REGEX ".*/main\\.cpp$")
@@ -87,7 +87,8 @@ wrinkle_layer(wrinkle_gpu gpu wrinkle_core Vulkan::Vulkan glslang::glslang glsla
               glslang::glslang-default-resource-limits)
 wrinkle_layer(wrinkle_compare compare wrinkle_io)
 wrinkle_layer(wrinkle_render render wrinkle_gpu)
-wrinkle_layer(wrinkle_app app wrinkle_render wrinkle_io wrinkle_compare glfw)
+wrinkle_layer(wrinkle_viewer viewer wrinkle_render wrinkle_io glfw)
+wrinkle_layer(wrinkle_app app wrinkle_viewer wrinkle_render wrinkle_io wrinkle_compare)
 
 add_executable(wrinkle src/app/main.cpp)
 target_link_libraries(wrinkle PRIVATE wrinkle_app)

@@ -14,7 +14,6 @@
 #include "core/error.h"
 #include "gpu/gpu_timer.h"
 #include "io/atomic_file.h"
-#include "gpu/render_target.h"
 
 namespace wrinkle::app {
 
@@ -82,10 +81,10 @@ int runBench(const std::vector<std::string>& argv) {
     int warmup = args.getInt("warmup", 10, 0, 100000);
     render::Scene scene = buildScene(args, true, float(size.x) / float(size.y));
 
-    GpuSession session = openGpuSession(args);
-    gpu::RenderTarget target(*session.context, {uint32_t(size.x), uint32_t(size.y), gpu::ColorEncoding::Srgb8,
-                                                VK_SAMPLE_COUNT_1_BIT});
-    gpu::GpuTimer timer(*session.context);
+    auto session = openRenderSession(args);
+    gpu::RenderTarget& target = session->target({uint32_t(size.x), uint32_t(size.y), gpu::ColorEncoding::Srgb8,
+                                                 VK_SAMPLE_COUNT_1_BIT});
+    gpu::GpuTimer& timer = session->timer();
     bool progress = isatty(STDERR_FILENO) != 0;
     std::vector<Result> results;
     std::size_t triangles = 0;
@@ -102,11 +101,11 @@ int runBench(const std::vector<std::string>& argv) {
                 continue; // the variant does not apply to this mode
             }
             if (v != nullptr) settings.variant = variant;
-            for (int i = 0; i < warmup; ++i) session.renderer->drawFrame(target, scene, settings, nullptr, false);
+            for (int i = 0; i < warmup; ++i) session->renderer().drawFrame(target, scene, settings, nullptr, false);
             std::vector<double> times;
             Result r{mode, render::findMode(mode).lit ? brdfName : "-"};
             for (int i = 0; i < frames; ++i) {
-                session.renderer->drawFrame(target, scene, settings, &timer, false);
+                session->renderer().drawFrame(target, scene, settings, &timer, false);
                 times.push_back(timer.milliseconds());
                 if (progress && (i % 10 == 0 || i + 1 == frames))
                     std::fprintf(stderr, "\r%-20s %-14s %5d/%d", mode.c_str(), r.brdf.c_str(), i + 1, frames);
@@ -122,7 +121,7 @@ int runBench(const std::vector<std::string>& argv) {
 
     double floor = results.front().median;
     std::printf("wrinkle bench: %dx%d, %zu triangles, %d frames after %d warm-up, on %s\n", size.x, size.y, triangles,
-                frames, warmup, session.context->deviceName().c_str());
+                frames, warmup, session->deviceName().c_str());
     std::printf("%-20s %-14s %10s %10s %10s %9s %12s\n", "mode", "brdf", "median ms", "p10 ms", "p90 ms", "vs flat",
                 "fragments");
     for (const auto& r : results)
@@ -131,7 +130,7 @@ int runBench(const std::vector<std::string>& argv) {
 
     if (auto path = args.get("json")) {
         std::ostringstream json;
-        json << "{\"device\": \"" << session.context->deviceName() << "\", \"width\": " << size.x
+        json << "{\"device\": \"" << session->deviceName() << "\", \"width\": " << size.x
              << ", \"height\": " << size.y << ", \"triangles\": " << triangles << ", \"frames\": " << frames
              << ", \"warmup\": " << warmup << ", \"results\": [";
         for (std::size_t i = 0; i < results.size(); ++i) {
@@ -145,8 +144,7 @@ int runBench(const std::vector<std::string>& argv) {
         std::ofstream(file.path()) << json.str();
         file.commit();
     }
-    if (session.validationMessages() > 0) return 1;
-    return 0;
+    return validationExitStatus(*session, "bench");
 }
 
 } // namespace wrinkle::app

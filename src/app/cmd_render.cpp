@@ -6,7 +6,6 @@
 #include "app/gpu_session.h"
 #include "app/render_request.h"
 #include "app/scene_builder.h"
-#include "gpu/render_target.h"
 #include "io/contact_sheet.h"
 #include "io/image_io.h"
 
@@ -19,13 +18,14 @@ Renders a scene headless (lavapipe or any Vulkan 1.3 device) and writes it by ex
 .png/.tif (8-bit sRGB) or .exr (linear half float).
 )";
 
-Image8 contactSheet(render::Renderer& renderer, gpu::RenderTarget& target, const render::Scene& scene) {
+Image8 contactSheet(render::RenderSession& session, glm::ivec2 cell, VkSampleCountFlagBits samples,
+                    const render::Scene& scene) {
     std::vector<io::LabelledImage> cells;
     for (const auto& mode : render::modes()) {
         for (Brdf brdf : {Brdf::BlinnPhong, Brdf::CookTorrance}) {
             if (!mode.lit && brdf == Brdf::CookTorrance) continue; // the BRDF does not show
             std::string label = mode.name + (mode.lit ? " / " + render::brdfName(brdf) : "");
-            cells.push_back({label, renderer.render(target, scene, {mode.name, brdf, "none"})});
+            cells.push_back({label, session.render(scene, {mode.name, brdf, "none"}, cell.x, cell.y, samples)});
         }
     }
     return io::composeContactSheet(cells, 4);
@@ -47,26 +47,19 @@ int runRender(const std::vector<std::string>& rawArgs) {
     bool linear = ext == ".exr" || ext == ".EXR";
     if (request.allModes && linear) throw UsageError("--all-modes writes an 8-bit sheet: use .png or .tif");
 
-    GpuSession session = openGpuSession(args);
-    gpu::TargetDesc desc{uint32_t(request.size.x), uint32_t(request.size.y),
-                         linear ? gpu::ColorEncoding::LinearHalf : gpu::ColorEncoding::Srgb8, request.samples};
-    gpu::RenderTarget target(*session.context, desc);
+    auto session = openRenderSession(args);
     std::string what = request.settings.mode + ", " + render::brdfName(request.settings.brdf);
+    int w = request.size.x, h = request.size.y;
     if (request.allModes) {
-        io::writeImage(path, contactSheet(*session.renderer, target, request.scene));
+        io::writeImage(path, contactSheet(*session, request.size, request.samples, request.scene));
         what = "contact sheet of every mode";
     } else if (linear) {
-        io::writeImage(path, session.renderer->renderLinear(target, request.scene, request.settings));
+        io::writeImage(path, session->renderLinear(request.scene, request.settings, w, h, request.samples));
     } else {
-        io::writeImage(path, session.renderer->render(target, request.scene, request.settings));
+        io::writeImage(path, session->render(request.scene, request.settings, w, h, request.samples));
     }
-
-    if (session.validationMessages() > 0) {
-        std::fprintf(stderr, "wrinkle render: %d validation message(s)\n", session.validationMessages());
-        return 1;
-    }
-    std::printf("wrote %s (%dx%d, %s, on %s)\n", path.string().c_str(), request.size.x, request.size.y, what.c_str(),
-                session.context->deviceName().c_str());
+    if (int status = validationExitStatus(*session, "render")) return status;
+    std::printf("wrote %s (%dx%d, %s, on %s)\n", path.string().c_str(), w, h, what.c_str(), session->deviceName().c_str());
     return 0;
 }
 

@@ -1,5 +1,7 @@
 #include "app/gpu_session.h"
 
+#include <cstdio>
+
 namespace wrinkle::app {
 
 const std::vector<std::string>& gpuOptionNames() {
@@ -7,32 +9,41 @@ const std::vector<std::string>& gpuOptionNames() {
     return names;
 }
 const std::vector<std::string>& gpuSwitchNames() {
-    static const std::vector<std::string> names = {"validation"};
+    static const std::vector<std::string> names = {"validation", "no-cache"};
     return names;
 }
 
 const char* gpuOptionsHelp() {
     return R"(device:
   --device NAME          use the Vulkan device whose name contains NAME (default: a discrete GPU, else lavapipe)
-  --validation           enable VK_LAYER_KHRONOS_validation (also WRINKLE_VALIDATION=1); any message fails the run
+  --validation           enable VK_LAYER_KHRONOS_validation with synchronization validation (also
+                         WRINKLE_VALIDATION=1); any message fails the run
   --shader-dir DIR       shader folder (default: next to the binary, then <prefix>/share/wrinkle/shaders)
+  --no-cache             neither read nor write the pipeline cache ($XDG_CACHE_HOME/wrinkle, else
+                         ~/.cache/wrinkle: pipelines-<device's pipelineCacheUUID>.bin)
+caches: with LP_NATIVE_VECTOR_WIDTH set and MESA_SHADER_CACHE_DIR not, wrinkle gives llvmpipe a shader
+  cache of that width's own (<cache>/mesa-lp<width>): Mesa 22.3 reuses code compiled for another width,
+  which overruns its vertex buffers.
 )";
 }
 
-GpuSession openGpuSession(const Args& args, const std::vector<const char*>& instanceExtensions, bool presentation) {
-    GpuSession session;
-    gpu::ContextOptions options;
+std::unique_ptr<render::RenderSession> openRenderSession(const Args& args,
+                                                         const std::vector<const char*>& instanceExtensions,
+                                                         bool presentation) {
+    render::SessionOptions options;
     options.validation = args.flag("validation") || gpu::validationRequestedByEnvironment();
     options.deviceName = args.get("device", "");
+    if (auto dir = args.get("shader-dir")) options.shaderDir = std::filesystem::path(*dir);
     options.instanceExtensions = instanceExtensions;
     options.presentation = presentation;
-    auto shaderDir = args.get("shader-dir");
-    // Find the shaders before starting Vulkan: a missing folder is reported without the driver's start-up cost.
-    auto dir = gpu::findShaderDir(shaderDir ? std::optional<std::filesystem::path>(*shaderDir) : std::nullopt);
-    session.context = std::make_unique<gpu::Context>(options);
-    session.compiler = std::make_unique<gpu::ShaderCompiler>(dir);
-    session.renderer = std::make_unique<render::Renderer>(*session.context, *session.compiler);
-    return session;
+    options.persistentPipelineCache = !args.flag("no-cache");
+    return std::make_unique<render::RenderSession>(options);
+}
+
+int validationExitStatus(const render::RenderSession& session, const std::string& command) {
+    if (session.validationMessages() == 0) return 0;
+    std::fprintf(stderr, "wrinkle %s: %d validation message(s)\n", command.c_str(), session.validationMessages());
+    return 1;
 }
 
 } // namespace wrinkle::app

@@ -1,5 +1,5 @@
-// The Vulkan context, shader compiler and renderer a GPU sub-command needs, made from the common flags
-// --device, --validation, --shader-dir.
+// The render session a GPU sub-command needs, made from the common flags --device, --validation,
+// --shader-dir and --no-cache.
 #pragma once
 
 #include <memory>
@@ -7,26 +7,19 @@
 #include <vector>
 
 #include "app/args.h"
-#include "gpu/context.h"
-#include "gpu/shader_compiler.h"
-#include "render/renderer.h"
+#include "render/render_session.h"
 
 namespace wrinkle::app {
 
 const std::vector<std::string>& gpuOptionNames();   // device, shader-dir
-const std::vector<std::string>& gpuSwitchNames();   // validation
+const std::vector<std::string>& gpuSwitchNames();   // validation, no-cache
 const char* gpuOptionsHelp();
 
-struct GpuSession {
-    std::unique_ptr<gpu::Context> context;
-    std::unique_ptr<gpu::ShaderCompiler> compiler;
-    std::unique_ptr<render::Renderer> renderer;
+std::unique_ptr<render::RenderSession> openRenderSession(const Args& args,
+                                                         const std::vector<const char*>& instanceExtensions = {},
+                                                         bool presentation = false);
 
-    // Non-zero when validation was on and reported messages: the caller turns that into exit code 1.
-    int validationMessages() const { return context->validationMessageCount(); }
-};
-
-GpuSession openGpuSession(const Args& args, const std::vector<const char*>& instanceExtensions = {},
-                          bool presentation = false);
+// Exit status 1 with a line on stderr when validation reported anything; 0 otherwise.
+int validationExitStatus(const render::RenderSession& session, const std::string& command);
 
 } // namespace wrinkle::app

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "gpu/check.h"
+#include "gpu/driver_environment.h"
 
 namespace wrinkle::gpu {
 
@@ -29,23 +30,37 @@ bool hasLayer(const char* name) {
 } // namespace
 
 Context::Context(const ContextOptions& options) : printMessages_(options.printValidationMessages) {
-    createInstance(options);
-    pickPhysicalDevice(options.deviceName);
-    createDevice(options.presentation);
+    try {
+        createInstance(options);
+        pickPhysicalDevice(options.deviceName);
+        createDevice(options.presentation);
+    } catch (...) {
+        destroy(); // a throwing constructor runs no destructor: give back what was made so far
+        throw;
+    }
 }
 
-Context::~Context() {
+Context::~Context() { destroy(); }
+
+void Context::destroy() noexcept {
     if (device_ != VK_NULL_HANDLE) {
         vkDeviceWaitIdle(device_);
-        vkDestroyCommandPool(device_, commandPool_, nullptr);
+        if (commandPool_ != VK_NULL_HANDLE) vkDestroyCommandPool(device_, commandPool_, nullptr);
         vkDestroyDevice(device_, nullptr);
     }
     if (messenger_ != VK_NULL_HANDLE) {
-        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        auto destroyMessenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-        if (destroy != nullptr) destroy(instance_, messenger_, nullptr);
+        if (destroyMessenger != nullptr) destroyMessenger(instance_, messenger_, nullptr);
     }
     if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
+    device_ = VK_NULL_HANDLE, commandPool_ = VK_NULL_HANDLE, messenger_ = VK_NULL_HANDLE;
+    instance_ = VK_NULL_HANDLE;
+}
+
+std::vector<std::string> Context::validationMessages() const {
+    std::lock_guard lock(messagesLock_);
+    return messages_;
 }
 
 VKAPI_ATTR VkBool32 VKAPI_CALL Context::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -54,13 +69,17 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::onMessage(VkDebugUtilsMessageSeverityFla
     auto* context = static_cast<Context*>(self);
     const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
     std::string text = std::string("validation ") + level + ": " + (data->pMessage ? data->pMessage : "");
+    {
+        std::lock_guard lock(context->messagesLock_);
+        context->messages_.push_back(text);
+    }
     context->messageCount_.fetch_add(1);
-    context->messages_.push_back(text);
     if (context->printMessages_) std::fprintf(stderr, "wrinkle: %s\n", text.c_str());
     return VK_FALSE;
 }
 
 void Context::createInstance(const ContextOptions& options) {
+    isolateDriverShaderCache(); // before the driver reads its environment
     uint32_t version = 0;
     if (vkEnumerateInstanceVersion(&version) != VK_SUCCESS || version < VK_API_VERSION_1_3)
         throw Error("the Vulkan loader is older than 1.3 (install libvulkan1 from Debian 12 or newer)");
@@ -73,6 +92,7 @@ void Context::createInstance(const ContextOptions& options) {
                         "(apt-get install vulkan-validationlayers)");
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+        extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME); // offered by the layer itself
     }
 
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
@@ -88,13 +108,20 @@ void Context::createInstance(const ContextOptions& options) {
     messengerInfo.pfnUserCallback = &Context::onMessage;
     messengerInfo.pUserData = this;
 
+    // Synchronization validation always rides with validation: a missing barrier is a bug like any other.
+    VkValidationFeatureEnableEXT enables[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+    VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+    features.enabledValidationFeatureCount = 1;
+    features.pEnabledValidationFeatures = enables;
+    features.pNext = &messengerInfo;
+
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
     info.pApplicationInfo = &app;
     info.enabledExtensionCount = uint32_t(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
     info.enabledLayerCount = uint32_t(layers.size());
     info.ppEnabledLayerNames = layers.data();
-    if (options.validation) info.pNext = &messengerInfo; // also catches instance creation itself
+    if (options.validation) info.pNext = &features; // the messenger also catches instance creation itself
     VkResult result = vkCreateInstance(&info, nullptr, &instance_);
     if (result == VK_ERROR_INCOMPATIBLE_DRIVER)
         throw Error("no Vulkan driver found (install mesa-vulkan-drivers for the lavapipe CPU driver)");

@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,8 @@
 namespace wrinkle::gpu {
 
 struct ContextOptions {
-    bool validation = false;          // VK_LAYER_KHRONOS_validation + a counting debug messenger
+    // VK_LAYER_KHRONOS_validation with synchronization validation, and a counting debug messenger
+    bool validation = false;
     std::string deviceName;           // substring of the device name; empty: discrete GPU, else lavapipe
     std::vector<const char*> instanceExtensions; // e.g. the surface extensions GLFW asks for
     bool presentation = false;        // enable VK_KHR_swapchain on the device
@@ -40,9 +42,10 @@ class Context {
     bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
     bool pipelineStatisticsEnabled() const { return pipelineStatistics_; }
 
-    // Validation messages (warnings and errors) seen so far; tests require zero.
+    // Validation messages (warnings and errors) seen so far; tests require zero. The layer may call back
+    // from any thread (lavapipe's queue thread included), so the list is read as a copy under its lock.
     int validationMessageCount() const { return messageCount_.load(); }
-    const std::vector<std::string>& validationMessages() const { return messages_; }
+    std::vector<std::string> validationMessages() const;
 
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const;
 
@@ -56,6 +59,7 @@ class Context {
     void createInstance(const ContextOptions& options);
     void pickPhysicalDevice(const std::string& wanted);
     void createDevice(bool presentation);
+    void destroy() noexcept; // what the destructor does; also undoes a constructor that threw half-way
 
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
@@ -67,6 +71,7 @@ class Context {
     VkPhysicalDeviceProperties properties_{};
     VkPhysicalDeviceMemoryProperties memoryProperties_{};
     std::atomic<int> messageCount_{0};
+    mutable std::mutex messagesLock_;
     std::vector<std::string> messages_;
     bool printMessages_ = true;
     bool pipelineStatistics_ = false;

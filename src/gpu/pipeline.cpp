@@ -98,7 +98,7 @@ Handle<VkPipeline> createGraphicsPipeline(const Context& context, const Pipeline
     info.pDynamicState = &dynamic;
     info.layout = desc.layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    WRINKLE_VK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    WRINKLE_VK(vkCreateGraphicsPipelines(context.device(), desc.cache, 1, &info, nullptr, &pipeline));
     VkDevice device = context.device();
     return {pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); }};
 }

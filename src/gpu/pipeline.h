@@ -25,6 +25,7 @@ struct PipelineDesc {
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;
+    VkPipelineCache cache = VK_NULL_HANDLE; // the process's PipelineCache (gpu/pipeline_cache.h), if any
 };
 
 Handle<VkPipeline> createGraphicsPipeline(const Context& context, const PipelineDesc& desc);

@@ -71,4 +71,8 @@ struct Transition {
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, const Transition& t,
                   uint32_t baseMip = 0, uint32_t mipCount = VK_REMAINING_MIP_LEVELS);
 
+// Makes transfer writes into `buffer` visible to the host once the submission's fence has signalled: what
+// every readback (render target, screenshot) needs before the CPU reads the mapped memory.
+void bufferToHostBarrier(VkCommandBuffer cmd, VkBuffer buffer);
+
 } // namespace wrinkle::gpu

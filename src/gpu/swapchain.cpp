@@ -96,7 +96,9 @@ void Swapchain::create(VkExtent2D wanted) {
     info.imageColorSpace = format.colorSpace;
     info.imageExtent = extent;
     info.imageArrayLayers = 1;
-    info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    // Screenshots copy the presented image: only where the surface allows TRANSFER_SRC (not every one does).
+    canScreenshot_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
+    info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (canScreenshot_ ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
     info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
     info.preTransform = caps.currentTransform;
     info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
@@ -125,9 +127,10 @@ void Swapchain::create(VkExtent2D wanted) {
         views_.emplace_back(view, [device](VkImageView v) { vkDestroyImageView(device, v, nullptr); });
         renderDone_.push_back(makeSemaphore(device));
     }
-    depth_ = Image(context_, {extent.width, extent.height, 1, kDepthFormat,
-                              VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_SAMPLE_COUNT_1_BIT,
-                              VK_IMAGE_ASPECT_DEPTH_BIT});
+    for (Frame& frame : frames_)
+        frame.depth = Image(context_, {extent.width, extent.height, 1, kDepthFormat,
+                                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_SAMPLE_COUNT_1_BIT,
+                                       VK_IMAGE_ASPECT_DEPTH_BIT});
     screenshotBuffer_ = Buffer(context_, VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (old != VK_NULL_HANDLE) ++recreations_;
@@ -136,38 +139,105 @@ void Swapchain::create(VkExtent2D wanted) {
 bool Swapchain::drawFrame(VkExtent2D extent, const float clear[4],
                           const std::function<void(VkCommandBuffer, uint32_t)>& draw, Image8* screenshot) {
     if (extent.width == 0 || extent.height == 0) return false; // minimised: nothing to draw into
-    VkDevice device = context_.device();
     if (extent.width != extent_.width || extent.height != extent_.height) {
-        vkDeviceWaitIdle(device);
+        vkDeviceWaitIdle(context_.device());
         create(extent);
         return false;
     }
+    if (screenshot != nullptr && !canScreenshot_)
+        throw Error("this window's surface does not allow copying its images (no TRANSFER_SRC usage): "
+                    "no screenshot can be taken on " + context_.deviceName());
     Frame& frame = frames_[frameIndex_];
+    std::optional<uint32_t> imageIndex = acquire(frame, extent);
+    if (!imageIndex) return false;
+
+    // From here on the image is acquired and imageReady will be signalled: whatever happens, this frame is
+    // submitted and presented, or the next acquire would wait on a fence or semaphore nothing signals.
+    std::exception_ptr failure;
+    try {
+        record(frame, *imageIndex, clear, draw, screenshot != nullptr);
+    } catch (...) {
+        failure = std::current_exception();
+        record(frame, *imageIndex, clear, nullptr, false); // the clear alone: a valid frame with nothing drawn
+    }
+    VkResult presented = submitAndPresent(frame, *imageIndex);
+    frameIndex_ = (frameIndex_ + 1) % kFramesInFlight;
+    if (failure) {
+        if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) {
+            vkDeviceWaitIdle(context_.device());
+            create(extent);
+        }
+        std::rethrow_exception(failure);
+    }
+    if (screenshot != nullptr) readScreenshot(frame, *screenshot);
+    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) {
+        vkDeviceWaitIdle(context_.device());
+        create(extent);
+        return screenshot != nullptr;
+    }
+    WRINKLE_VK(presented);
+    return true;
+}
+
+std::optional<uint32_t> Swapchain::acquire(Frame& frame, VkExtent2D extent) {
+    VkDevice device = context_.device();
     VkFence fence = frame.done.get();
-    WRINKLE_VK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+    WRINKLE_VK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX)); // the slot's last frame is done
     uint32_t imageIndex = 0;
     VkResult acquired = vkAcquireNextImageKHR(device, swapchain_, UINT64_MAX, frame.imageReady, VK_NULL_HANDLE,
                                               &imageIndex);
     if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
         vkDeviceWaitIdle(device);
         create(extent);
-        return false;
+        return std::nullopt;
     }
     if (acquired != VK_SUBOPTIMAL_KHR) WRINKLE_VK(acquired);
-    WRINKLE_VK(vkResetFences(device, 1, &fence));
+    return imageIndex; // the fence is reset only just before the submit that signals it again
+}
 
+void Swapchain::record(Frame& frame, uint32_t imageIndex, const float clear[4],
+                       const std::function<void(VkCommandBuffer, uint32_t)>& draw, bool screenshot) {
     VkCommandBuffer cmd = frame.commands;
     WRINKLE_VK(vkResetCommandBuffer(cmd, 0));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     WRINKLE_VK(vkBeginCommandBuffer(cmd, &begin));
-    VkImage image = images_[imageIndex];
-    imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+    beginAttachments(cmd, frame, imageIndex, clear);
+    bool ended = false;
+    try {
+        if (draw) draw(cmd, uint32_t(&frame - frames_));
+        vkCmdEndRendering(cmd);
+        ended = true;
+        VkImage image = images_[imageIndex];
+        VkImageLayout last = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        VkPipelineStageFlags2 lastStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+        VkAccessFlags2 lastAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+        if (screenshot) {
+            recordScreenshotCopy(cmd, image);
+            last = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+            lastStage = VK_PIPELINE_STAGE_2_COPY_BIT;
+            lastAccess = VK_ACCESS_2_NONE; // the copy only read the image
+        }
+        imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                     {lastStage, VK_PIPELINE_STAGE_2_NONE, lastAccess, VK_ACCESS_2_NONE, last,
+                      VK_IMAGE_LAYOUT_PRESENT_SRC_KHR});
+        WRINKLE_VK(vkEndCommandBuffer(cmd));
+    } catch (...) {
+        if (!ended) vkCmdEndRendering(cmd);
+        vkEndCommandBuffer(cmd); // leave it executable-or-invalid, never recording: the caller records anew
+        throw;
+    }
+}
+
+void Swapchain::beginAttachments(VkCommandBuffer cmd, const Frame& frame, uint32_t imageIndex,
+                                 const float clear[4]) const {
+    imageBarrier(cmd, images_[imageIndex], VK_IMAGE_ASPECT_COLOR_BIT,
                  {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                   VK_ACCESS_2_NONE, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL});
-    imageBarrier(cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
-                 {VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT,
+    imageBarrier(cmd, frame.depth.get(), VK_IMAGE_ASPECT_DEPTH_BIT,
+                 {VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                  VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                   VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL});
@@ -179,7 +249,7 @@ bool Swapchain::drawFrame(VkExtent2D extent, const float clear[4],
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     std::memcpy(color.clearValue.color.float32, clear, 4 * sizeof(float));
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = depth_.view();
+    depth.imageView = frame.depth.view();
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
@@ -195,29 +265,23 @@ bool Swapchain::drawFrame(VkExtent2D extent, const float clear[4],
     VkRect2D scissor{{0, 0}, extent_};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
-    draw(cmd, frameIndex_);
-    vkCmdEndRendering(cmd);
+}
 
-    VkImageLayout last = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    VkPipelineStageFlags2 lastStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-    VkAccessFlags2 lastAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-    if (screenshot != nullptr) {
-        imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                     {lastStage, VK_PIPELINE_STAGE_2_COPY_BIT, lastAccess, VK_ACCESS_2_TRANSFER_READ_BIT, last,
-                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {extent_.width, extent_.height, 1};
-        vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, screenshotBuffer_.get(), 1, &region);
-        last = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        lastStage = VK_PIPELINE_STAGE_2_COPY_BIT;
-        lastAccess = VK_ACCESS_2_NONE;
-    }
+void Swapchain::recordScreenshotCopy(VkCommandBuffer cmd, VkImage image) const {
     imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                 {lastStage, VK_PIPELINE_STAGE_2_NONE, lastAccess, VK_ACCESS_2_NONE, last,
-                  VK_IMAGE_LAYOUT_PRESENT_SRC_KHR});
-    WRINKLE_VK(vkEndCommandBuffer(cmd));
+                 {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {extent_.width, extent_.height, 1};
+    vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, screenshotBuffer_.get(), 1, &region);
+    bufferToHostBarrier(cmd, screenshotBuffer_.get()); // the CPU reads it after the fence
+}
 
+VkResult Swapchain::submitAndPresent(Frame& frame, uint32_t imageIndex) {
+    VkFence fence = frame.done.get();
+    WRINKLE_VK(vkResetFences(context_.device(), 1, &fence));
     VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     wait.semaphore = frame.imageReady;
     wait.stageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
@@ -225,7 +289,7 @@ bool Swapchain::drawFrame(VkExtent2D extent, const float clear[4],
     signal.semaphore = renderDone_[imageIndex];
     signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
     VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cmdInfo.commandBuffer = cmd;
+    cmdInfo.commandBuffer = frame.commands;
     VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     submit.waitSemaphoreInfoCount = 1;
     submit.pWaitSemaphoreInfos = &wait;
@@ -242,24 +306,18 @@ bool Swapchain::drawFrame(VkExtent2D extent, const float clear[4],
     present.swapchainCount = 1;
     present.pSwapchains = &swapchain_;
     present.pImageIndices = &imageIndex;
-    VkResult presented = vkQueuePresentKHR(context_.queue(), &present);
-    frameIndex_ = (frameIndex_ + 1) % kFramesInFlight;
+    return vkQueuePresentKHR(context_.queue(), &present);
+}
 
-    if (screenshot != nullptr) {
-        WRINKLE_VK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
-        *screenshot = Image8(int(extent_.width), int(extent_.height), 4);
-        std::memcpy(screenshot->pixels.data(), screenshotBuffer_.map(), screenshot->pixels.size());
-        if (format_ == VK_FORMAT_B8G8R8A8_SRGB) // BGRA swapchains: keep R and B where a PNG expects them
-            for (std::size_t i = 0; i < screenshot->pixels.size(); i += 4)
-                std::swap(screenshot->pixels[i], screenshot->pixels[i + 2]);
-    }
-    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) {
-        vkDeviceWaitIdle(device);
-        create(extent);
-        return screenshot != nullptr;
-    }
-    WRINKLE_VK(presented);
-    return true;
+void Swapchain::readScreenshot(const Frame& frame, Image8& screenshot) const {
+    VkFence fence = frame.done.get();
+    WRINKLE_VK(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX));
+    screenshotBuffer_.invalidate();
+    screenshot = Image8(int(extent_.width), int(extent_.height), 4);
+    std::memcpy(screenshot.pixels.data(), screenshotBuffer_.map(), screenshot.pixels.size());
+    if (format_ == VK_FORMAT_B8G8R8A8_SRGB) // BGRA swapchains: keep R and B where a PNG expects them
+        for (std::size_t i = 0; i < screenshot.pixels.size(); i += 4)
+            std::swap(screenshot.pixels[i], screenshot.pixels[i + 2]);
 }
 
 } // namespace wrinkle::gpu

@@ -28,19 +28,40 @@ class Swapchain {
     VkFormat format() const { return format_; }
     VkExtent2D extent() const { return extent_; }
     VkPresentModeKHR presentMode() const { return presentMode_; }
+    // Whether the surface lets its images be copied out (TRANSFER_SRC usage): without it, no screenshots.
+    bool canScreenshot() const { return canScreenshot_; }
 
     // Records `draw` between beginRendering/endRendering of the next image and presents it. Returns false
     // (and draws nothing) when the window is minimised or the swapchain had to be recreated; `extent` is
-    // the window's current framebuffer size. With `screenshot`, the presented pixels are returned in it
-    // (RGBA order whatever the swapchain's, sRGB-encoded bytes).
+    // the window's current framebuffer size. With `screenshot` (only where canScreenshot()), the presented
+    // pixels are returned in it (RGBA order whatever the swapchain's, sRGB-encoded bytes).
+    //
+    // Everything that can fail for a reason a person caused (a mode, a texture, a shader) must be prepared
+    // before this is called. Should `draw` throw anyway, the frame is still submitted and presented (cleared,
+    // with nothing drawn), so its fence, semaphores and image stay consistent, and the error is rethrown.
     bool drawFrame(VkExtent2D extent, const float clear[4],
                    const std::function<void(VkCommandBuffer, uint32_t frameSlot)>& draw,
                    Image8* screenshot = nullptr);
     int recreations() const { return recreations_; }
 
   private:
+    struct Frame {
+        VkCommandBuffer commands = VK_NULL_HANDLE;
+        Handle<VkFence> done;
+        Handle<VkSemaphore> imageReady;
+        Image depth; // one per frame in flight: two frames never share an attachment
+    };
+
     void create(VkExtent2D extent);
     void destroySwapchain();
+    // The steps of one frame, in order.
+    std::optional<uint32_t> acquire(Frame& frame, VkExtent2D extent);
+    void record(Frame& frame, uint32_t imageIndex, const float clear[4],
+                const std::function<void(VkCommandBuffer, uint32_t)>& draw, bool screenshot);
+    void beginAttachments(VkCommandBuffer cmd, const Frame& frame, uint32_t imageIndex, const float clear[4]) const;
+    void recordScreenshotCopy(VkCommandBuffer cmd, VkImage image) const;
+    VkResult submitAndPresent(Frame& frame, uint32_t imageIndex);
+    void readScreenshot(const Frame& frame, Image8& screenshot) const;
 
     const Context& context_;
     VkSurfaceKHR surface_ = VK_NULL_HANDLE;
@@ -49,17 +70,12 @@ class Swapchain {
     VkExtent2D extent_{0, 0};
     VkPresentModeKHR wantedMode_ = VK_PRESENT_MODE_FIFO_KHR;
     VkPresentModeKHR presentMode_ = VK_PRESENT_MODE_FIFO_KHR;
+    bool canScreenshot_ = false;
     std::vector<VkImage> images_;
     std::vector<Handle<VkImageView>> views_;
     std::vector<Handle<VkSemaphore>> renderDone_; // one per swapchain image
-    Image depth_;
     Buffer screenshotBuffer_;
 
-    struct Frame {
-        VkCommandBuffer commands = VK_NULL_HANDLE;
-        Handle<VkFence> done;
-        Handle<VkSemaphore> imageReady;
-    };
     Handle<VkCommandPool> pool_;
     Frame frames_[kFramesInFlight];
     uint32_t frameIndex_ = 0;

@@ -84,7 +84,28 @@ VkFormat heightTextureFormat(const Context& context) {
     return supports(context, VK_FORMAT_R32_SFLOAT, kMipFeatures) ? VK_FORMAT_R32_SFLOAT : VK_FORMAT_R16_SFLOAT;
 }
 
-Texture::Texture(const Context& context, const TextureDesc& desc, const void* texels) : desc_(desc) {
+void UploadBatch::add(Buffer staging, std::function<void(VkCommandBuffer)> record) {
+    staging_.push_back(std::move(staging));
+    steps_.push_back(std::move(record));
+}
+
+void UploadBatch::submitAndWait() {
+    if (steps_.empty()) return;
+    context_.submitAndWait([&](VkCommandBuffer cmd) {
+        for (const auto& step : steps_) step(cmd);
+    });
+    steps_.clear();
+    staging_.clear();
+}
+
+Texture::Texture(const Context& context, const TextureDesc& desc, const void* texels) {
+    UploadBatch batch(context);
+    *this = Texture(context, desc, texels, batch);
+    batch.submitAndWait();
+}
+
+Texture::Texture(const Context& context, const TextureDesc& desc, const void* texels, UploadBatch& batch)
+    : desc_(desc) {
     if (desc.width == 0 || desc.height == 0) throw Error("cannot make an empty texture");
     uint32_t limit = context.properties().limits.maxImageDimension2D;
     if (desc.width > limit || desc.height > limit)
@@ -98,15 +119,21 @@ Texture::Texture(const Context& context, const TextureDesc& desc, const void* te
                              VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT});
     std::size_t bytes = std::size_t(desc.width) * desc.height * desc.bytesPerTexel;
     Buffer staging = makeHostBuffer(context, texels, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-    context.submitAndWait([&](VkCommandBuffer cmd) {
-        imageBarrier(cmd, image_.get(), VK_IMAGE_ASPECT_COLOR_BIT,
-                     {VK_PIPELINE_STAGE_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
-                      VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL});
+    VkBuffer source = staging.get();
+    VkImage image = image_.get();
+    batch.add(std::move(staging), [source, image, desc, levels](VkCommandBuffer cmd) {
+        // Every level becomes a transfer destination for the copy *and* for the blits that write the mips:
+        // a barrier to COPY alone leaves the blits' writes unordered after the layout transition
+        // (SYNC-HAZARD-WRITE-AFTER-WRITE on vkCmdBlitImage2 under synchronization validation).
+        imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                     {VK_PIPELINE_STAGE_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT,
+                      VK_ACCESS_2_NONE, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL});
         VkBufferImageCopy region{};
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         region.imageExtent = {desc.width, desc.height, 1};
-        vkCmdCopyBufferToImage(cmd, staging.get(), image_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-        recordMipChain(cmd, image_.get(), desc.width, desc.height, levels);
+        vkCmdCopyBufferToImage(cmd, source, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        recordMipChain(cmd, image, desc.width, desc.height, levels);
     });
     sampler_ = createSampler(context, desc, levels);
 }

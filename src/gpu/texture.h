@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -20,10 +22,30 @@ struct TextureDesc {
     bool linearFilter = true;
 };
 
+// Uploads recorded into one command buffer and submitted together: a model with several textures costs
+// one submit and one wait, before any frame is recorded, never one blocking submit per texture mid-frame.
+class UploadBatch {
+  public:
+    explicit UploadBatch(const Context& context) : context_(context) {}
+    // `staging` stays alive until the batch has been submitted and waited for.
+    void add(Buffer staging, std::function<void(VkCommandBuffer)> record);
+    bool empty() const { return steps_.empty(); }
+    // One submit of everything added, then a wait; the batch is empty afterwards.
+    void submitAndWait();
+
+  private:
+    const Context& context_;
+    std::vector<Buffer> staging_;
+    std::vector<std::function<void(VkCommandBuffer)>> steps_;
+};
+
 class Texture {
   public:
     Texture() = default;
-    // `texels`: width * height * bytesPerTexel bytes, top row first.
+    // `texels`: width * height * bytesPerTexel bytes, top row first. The upload (and mip chain) is recorded
+    // into `batch`: the texture may be sampled once the batch was submitted.
+    Texture(const Context& context, const TextureDesc& desc, const void* texels, UploadBatch& batch);
+    // The same, uploaded at once (one submit and wait of its own).
     Texture(const Context& context, const TextureDesc& desc, const void* texels);
 
     VkImageView view() const { return image_.view(); }

@@ -51,7 +51,8 @@ MaterialCache::MaterialCache(const gpu::Context& context) : context_(context) {
     zeroHeight_ = std::make_shared<ImageF>(1, 1, 1, 0.0f);
 }
 
-const gpu::Texture& MaterialCache::texture(const void* key, Kind kind, const MaterialMaps& maps) {
+const gpu::Texture& MaterialCache::texture(const void* key, Kind kind, const MaterialMaps& maps,
+                                           gpu::UploadBatch& uploads) {
     auto it = textures_.find({key, kind, maps.clampToEdge});
     if (it != textures_.end()) return it->second;
     gpu::TextureDesc desc;
@@ -68,12 +69,12 @@ const gpu::Texture& MaterialCache::texture(const void* key, Kind kind, const Mat
             std::vector<float> texels(count);
             for (std::size_t i = 0; i < count; ++i) texels[i] = image->pixels[i * image->channels];
             desc.bytesPerTexel = 4;
-            texture = gpu::Texture(context_, desc, texels.data());
+            texture = gpu::Texture(context_, desc, texels.data(), uploads);
         } else {
             std::vector<uint16_t> texels(count);
             for (std::size_t i = 0; i < count; ++i) texels[i] = floatToHalf(image->pixels[i * image->channels]);
             desc.bytesPerTexel = 2;
-            texture = gpu::Texture(context_, desc, texels.data());
+            texture = gpu::Texture(context_, desc, texels.data(), uploads);
         }
     } else {
         const auto* image = static_cast<const Image8*>(key);
@@ -82,7 +83,7 @@ const gpu::Texture& MaterialCache::texture(const void* key, Kind kind, const Mat
         desc.width = uint32_t(image->width);
         desc.height = uint32_t(image->height);
         desc.format = kind == Kind::Normal ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB;
-        texture = gpu::Texture(context_, desc, image->pixels.data());
+        texture = gpu::Texture(context_, desc, image->pixels.data(), uploads);
     }
     return textures_.emplace(std::make_tuple(key, kind, maps.clampToEdge), std::move(texture)).first->second;
 }
@@ -111,21 +112,32 @@ VkDescriptorSet MaterialCache::allocateSet() {
     return set;
 }
 
-VkDescriptorSet MaterialCache::descriptorSet(const MaterialMaps& maps, bool normalAsSrgb) {
+MaterialCache::SetKey MaterialCache::setKey(const MaterialMaps& maps, bool normalAsSrgb) const {
     const Image8* base = maps.baseColor ? maps.baseColor.get() : white_.get();
     const Image8* normal = maps.normal ? maps.normal.get() : flatNormal_.get();
     const ImageF* height = maps.height ? maps.height.get() : zeroHeight_.get();
-    auto key = std::make_tuple<const void*, const void*, const void*, bool, bool>(base, normal, height,
-                                                                                  bool(normalAsSrgb),
-                                                                                  bool(maps.clampToEdge));
-    if (auto it = sets_.find(key); it != sets_.end()) return it->second;
+    return {base, normal, height, normalAsSrgb, maps.clampToEdge};
+}
+
+VkDescriptorSet MaterialCache::preparedSet(const MaterialMaps& maps, bool normalAsSrgb) const {
+    auto it = sets_.find(setKey(maps, normalAsSrgb));
+    return it == sets_.end() ? VK_NULL_HANDLE : it->second;
+}
+
+void MaterialCache::prepare(const MaterialMaps& maps, bool normalAsSrgb, gpu::UploadBatch& uploads) {
+    SetKey key = setKey(maps, normalAsSrgb);
+    if (sets_.count(key) != 0) return;
+    const void* base = std::get<0>(key);
+    const void* normal = std::get<1>(key);
+    const void* height = std::get<2>(key);
     for (const auto& owner : {std::shared_ptr<const void>(maps.baseColor), std::shared_ptr<const void>(maps.normal),
                               std::shared_ptr<const void>(maps.height)})
         if (owner) owners_.push_back(owner);
 
-    const gpu::Texture* textures[kBindings] = {&texture(base, Kind::BaseColor, maps),
-                                               &texture(normal, normalAsSrgb ? Kind::NormalAsSrgb : Kind::Normal, maps),
-                                               &texture(height, Kind::Height, maps)};
+    const gpu::Texture* textures[kBindings] = {
+        &texture(base, Kind::BaseColor, maps, uploads),
+        &texture(normal, normalAsSrgb ? Kind::NormalAsSrgb : Kind::Normal, maps, uploads),
+        &texture(height, Kind::Height, maps, uploads)};
     VkDescriptorSet set = allocateSet();
     VkDescriptorImageInfo infos[kBindings];
     VkWriteDescriptorSet writes[kBindings];
@@ -139,7 +151,7 @@ VkDescriptorSet MaterialCache::descriptorSet(const MaterialMaps& maps, bool norm
         writes[b].pImageInfo = &infos[b];
     }
     vkUpdateDescriptorSets(context_.device(), kBindings, writes, 0, nullptr);
-    return sets_.emplace(key, set).first->second;
+    sets_.emplace(key, set);
 }
 
 } // namespace wrinkle::render

@@ -19,13 +19,18 @@ class MaterialCache {
     explicit MaterialCache(const gpu::Context& context);
 
     VkDescriptorSetLayout layout() const { return layout_.get(); }
-    // `normalAsSrgb` is the srgb-normalmap variant: the normal map's bytes sampled through an _SRGB format,
-    // the mistake of treating data as colour.
-    VkDescriptorSet descriptorSet(const MaterialMaps& maps, bool normalAsSrgb);
+    // Makes the textures (their uploads recorded into `uploads`, which the caller submits before drawing)
+    // and the descriptor set of `maps`. `normalAsSrgb` is the srgb-normalmap variant: the normal map's
+    // bytes sampled through an _SRGB format, the mistake of treating data as colour.
+    void prepare(const MaterialMaps& maps, bool normalAsSrgb, gpu::UploadBatch& uploads);
+    // The set prepare() made for `maps`, or VK_NULL_HANDLE when it was not prepared.
+    VkDescriptorSet preparedSet(const MaterialMaps& maps, bool normalAsSrgb) const;
 
   private:
     enum class Kind { BaseColor, Normal, NormalAsSrgb, Height };
-    const gpu::Texture& texture(const void* key, Kind kind, const MaterialMaps& maps);
+    using SetKey = std::tuple<const void*, const void*, const void*, bool, bool>;
+    SetKey setKey(const MaterialMaps& maps, bool normalAsSrgb) const;
+    const gpu::Texture& texture(const void* key, Kind kind, const MaterialMaps& maps, gpu::UploadBatch& uploads);
     VkDescriptorSet allocateSet();
 
     const gpu::Context& context_;
@@ -35,7 +40,7 @@ class MaterialCache {
     // Keeps the CPU images alive while their GPU copies are in use, so a key is never reused.
     std::vector<std::shared_ptr<const void>> owners_;
     std::map<std::tuple<const void*, Kind, bool>, gpu::Texture> textures_;
-    std::map<std::tuple<const void*, const void*, const void*, bool, bool>, VkDescriptorSet> sets_;
+    std::map<SetKey, VkDescriptorSet> sets_;
     std::shared_ptr<const Image8> white_, flatNormal_;
     std::shared_ptr<const ImageF> zeroHeight_;
 };

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <cstring>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/spaces.h"
@@ -40,8 +41,8 @@ ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, flo
     return u;
 }
 
-Renderer::Renderer(const gpu::Context& context, gpu::ShaderCompiler& compiler)
-    : context_(context), compiler_(compiler), materials_(context) {
+Renderer::Renderer(const gpu::Context& context, gpu::ShaderCompiler& compiler, VkPipelineCache cache)
+    : context_(context), compiler_(compiler), pipelineCache_(cache), materials_(context) {
     VkDescriptorSetLayoutBinding objectBinding{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1,
                                                VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     setLayout_ = gpu::createDescriptorSetLayout(context, {objectBinding});
@@ -89,13 +90,17 @@ gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
     desc.depthFormat = gpu::kDepthFormat;
     desc.samples = VkSampleCountFlagBits(samples);
     desc.cullMode = doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+    desc.cache = pipelineCache_;
     return gpu::createGraphicsPipeline(context_, desc);
 }
 
-VkPipeline Renderer::pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
-                              bool doubleSided, bool baseTexture) {
-    PipelineKey key{settings.mode,      int(settings.brdf), settings.variant, int(colorFormat),
-                    int(samples),       doubleSided,        baseTexture};
+Renderer::PipelineKey Renderer::pipelineKey(const DrawSettings& settings, VkFormat colorFormat,
+                                            VkSampleCountFlagBits samples, const SceneObject& object) {
+    return {settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples),
+            object.doubleSided, object.maps.baseColor != nullptr};
+}
+
+VkPipeline Renderer::pipeline(const PipelineKey& key) {
     if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
     return pipelines_.emplace(key, buildPipeline(key)).first->second.get();
 }
@@ -114,18 +119,41 @@ std::optional<std::string> Renderer::reloadShaders() {
 }
 
 void Renderer::preparePipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples) {
-    for (bool baseTexture : {false, true}) pipeline(settings, colorFormat, samples, false, baseTexture);
+    findVariant(settings.variant, settings.mode); // checks the mode and that the variant applies to it
+    for (bool baseTexture : {false, true})
+        pipeline({settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples), false,
+                  baseTexture});
 }
 
-VkPipeline Renderer::pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
-                              const SceneObject& object) {
-    return pipeline(settings, colorFormat, samples, object.doubleSided, object.maps.baseColor != nullptr);
+void Renderer::prepare(const Scene& scene, const DrawSettings& settings, VkFormat colorFormat,
+                       VkSampleCountFlagBits samples) {
+    const ModeInfo& mode = findMode(settings.mode);
+    const VariantInfo* variant = findVariant(settings.variant, settings.mode);
+    for (const SceneObject& object : scene.objects) {
+        if (mode.needsUvs && !object.mesh->hasUvs)
+            throw Error("mode " + mode.name + " needs texture coordinates, and a mesh of this scene has none");
+        if (object.mesh->indices.empty() || object.mesh->vertices.empty()) throw Error("cannot draw an empty mesh");
+    }
+    // Pipelines first: a shader that does not compile fails the request before anything is uploaded.
+    for (const SceneObject& object : scene.objects) pipeline(pipelineKey(settings, colorFormat, samples, object));
+    gpu::UploadBatch uploads(context_);
+    try {
+        for (const SceneObject& object : scene.objects) {
+            uploadMesh(object.mesh);
+            materials_.prepare(object.maps, variant && variant->normalMapAsSrgb, uploads);
+        }
+    } catch (...) {
+        uploads.submitAndWait(); // the textures made before the failure are cached: give them their texels
+        throw;
+    }
+    uploads.submitAndWait();
+    ensureUniformCapacity(scene.objects.size());
 }
 
-const GpuMesh& Renderer::gpuMesh(const std::shared_ptr<const Mesh>& mesh) {
+const GpuMesh& Renderer::uploadMesh(const std::shared_ptr<const Mesh>& mesh) {
     auto it = meshes_.find(mesh.get());
-    if (it != meshes_.end() && !it->second.first.expired()) return it->second.second;
-    if (mesh->indices.empty() || mesh->vertices.empty()) throw Error("cannot draw an empty mesh");
+    if (it != meshes_.end()) return it->second.second;
+    // Host-visible buffers: on a CPU device a staging copy would only cost a second memcpy.
     GpuMesh gpuMesh;
     gpuMesh.vertices = gpu::makeHostBuffer(context_, mesh->vertices.data(), mesh->vertices.size() * sizeof(Vertex),
                                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
@@ -137,59 +165,77 @@ const GpuMesh& Renderer::gpuMesh(const std::shared_ptr<const Mesh>& mesh) {
     return slot.second;
 }
 
-Renderer::UniformSlot& Renderer::uniformSlot(uint32_t frameSlot, std::size_t objectCount) {
-    UniformSlot& slot = slots_[frameSlot];
-    if (slot.capacity >= objectCount) return slot;
-    if (slot.set != VK_NULL_HANDLE) {
-        vkDeviceWaitIdle(context_.device());
-        vkFreeDescriptorSets(context_.device(), descriptorPool_, 1, &slot.set);
+void Renderer::releaseUnusedMeshes() {
+    vkDeviceWaitIdle(context_.device()); // a frame in flight may still read a buffer about to go
+    std::erase_if(meshes_, [](const auto& entry) { return entry.second.first.use_count() == 1; });
+}
+
+void Renderer::ensureUniformCapacity(std::size_t objectCount) {
+    for (UniformSlot& slot : slots_) {
+        if (slot.capacity >= objectCount) continue;
+        if (slot.set != VK_NULL_HANDLE) {
+            vkDeviceWaitIdle(context_.device()); // the old buffer may be read by a frame in flight
+            vkFreeDescriptorSets(context_.device(), descriptorPool_, 1, &slot.set);
+            slot.set = VK_NULL_HANDLE;
+        }
+        std::size_t capacity = std::max<std::size_t>(objectCount, 16);
+        slot.buffer = gpu::Buffer(context_, uniformStride_ * capacity, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                  VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+        VkDescriptorSetLayout layout = setLayout_.get();
+        VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+        alloc.descriptorPool = descriptorPool_;
+        alloc.descriptorSetCount = 1;
+        alloc.pSetLayouts = &layout;
+        WRINKLE_VK(vkAllocateDescriptorSets(context_.device(), &alloc, &slot.set));
+        VkDescriptorBufferInfo bufferInfo{slot.buffer.get(), 0, sizeof(ObjectUniforms)};
+        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        write.dstSet = slot.set;
+        write.dstBinding = 0;
+        write.descriptorCount = 1;
+        write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+        write.pBufferInfo = &bufferInfo;
+        vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+        slot.capacity = capacity;
     }
-    std::size_t capacity = std::max<std::size_t>(objectCount, 16);
-    slot.buffer = gpu::Buffer(context_, uniformStride_ * capacity, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                              VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    VkDescriptorSetLayout layout = setLayout_.get();
-    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    alloc.descriptorPool = descriptorPool_;
-    alloc.descriptorSetCount = 1;
-    alloc.pSetLayouts = &layout;
-    WRINKLE_VK(vkAllocateDescriptorSets(context_.device(), &alloc, &slot.set));
-    VkDescriptorBufferInfo bufferInfo{slot.buffer.get(), 0, sizeof(ObjectUniforms)};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = slot.set;
-    write.dstBinding = 0;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
-    write.pBufferInfo = &bufferInfo;
-    vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
-    slot.capacity = capacity;
-    return slot;
+}
+
+std::vector<Renderer::DrawItem> Renderer::preparedDraws(const Scene& scene, const DrawSettings& settings,
+                                                        VkFormat colorFormat, VkSampleCountFlagBits samples) const {
+    const VariantInfo* variant = findVariant(settings.variant, settings.mode);
+    std::vector<DrawItem> items;
+    for (const SceneObject& object : scene.objects) {
+        auto pipe = pipelines_.find(pipelineKey(settings, colorFormat, samples, object));
+        auto mesh = meshes_.find(object.mesh.get());
+        VkDescriptorSet material = materials_.preparedSet(object.maps, variant && variant->normalMapAsSrgb);
+        if (pipe == pipelines_.end() || mesh == meshes_.end() || material == VK_NULL_HANDLE)
+            throw std::logic_error("recordDraws without a prepare() of this scene and mode " + settings.mode);
+        items.push_back({pipe->second.get(), material, &mesh->second.second});
+    }
+    return items;
 }
 
 void Renderer::recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCountFlagBits samples, float aspect,
                            const Scene& scene, const DrawSettings& settings, uint32_t frameSlot) {
-    const ModeInfo& mode = findMode(settings.mode);
-    const VariantInfo* variant = findVariant(settings.variant, settings.mode);
-    UniformSlot& slot = uniformSlot(frameSlot, scene.objects.size());
+    if (frameSlot >= kMaxFrameSlots) throw std::logic_error("frame slot out of range");
+    UniformSlot& slot = slots_[frameSlot];
+    if (slot.capacity < scene.objects.size()) throw std::logic_error("recordDraws before prepare(): uniform slots");
+    std::vector<DrawItem> items = preparedDraws(scene, settings, colorFormat, samples); // before any command
     auto* bytes = static_cast<std::byte*>(slot.buffer.map());
     VkPipeline bound = VK_NULL_HANDLE;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const SceneObject& object = scene.objects[i];
-        if (mode.needsUvs && !object.mesh->hasUvs)
-            throw Error("mode " + mode.name + " needs texture coordinates, and a mesh of this scene has none");
-        VkPipeline pipe = pipeline(settings, colorFormat, samples, object);
-        if (pipe != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipe);
-        VkDescriptorSet material = materials_.descriptorSet(object.maps, variant && variant->normalMapAsSrgb);
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 1, 1, &material, 0, nullptr);
-        ObjectUniforms u = objectUniforms(scene, object, aspect);
+        const DrawItem& item = items[i];
+        if (item.pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = item.pipeline);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 1, 1, &item.material, 0,
+                                nullptr);
+        ObjectUniforms u = objectUniforms(scene, scene.objects[i], aspect);
         std::memcpy(bytes + i * uniformStride_, &u, sizeof u);
-        const GpuMesh& mesh = gpuMesh(object.mesh);
         uint32_t offset = uint32_t(i * uniformStride_);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &slot.set, 1, &offset);
-        VkBuffer vertexBuffer = mesh.vertices.get();
+        VkBuffer vertexBuffer = item.mesh->vertices.get();
         VkDeviceSize zero = 0;
         vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &zero);
-        vkCmdBindIndexBuffer(cmd, mesh.indices.get(), 0, VK_INDEX_TYPE_UINT32);
-        vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
+        vkCmdBindIndexBuffer(cmd, item.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
+        vkCmdDrawIndexed(cmd, item.mesh->indexCount, 1, 0, 0, 0);
     }
     slot.buffer.flush();
 }
@@ -198,8 +244,8 @@ void Renderer::drawFrame(gpu::RenderTarget& target, const Scene& scene, const Dr
                          const gpu::GpuTimer* timer, bool readback) {
     const auto& desc = target.desc();
     VkFormat format = target.format();
-    // Compile before recording: errors never leave a half-open command buffer.
-    for (const auto& object : scene.objects) pipeline(settings, format, desc.samples, object);
+    // Everything fallible before recording: errors never leave a half-open command buffer.
+    prepare(scene, settings, format, desc.samples);
     float aspect = float(desc.width) / float(desc.height);
     const float clear[4] = {float(WRINKLE_BACKGROUND_R), float(WRINKLE_BACKGROUND_G), float(WRINKLE_BACKGROUND_B),
                             1.0f};

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "core/image.h"
 #include "gpu/context.h"
@@ -25,6 +26,7 @@ struct DrawSettings {
     std::string mode = "fragment";
     Brdf brdf = Brdf::BlinnPhong;
     std::string variant = "none";
+    bool operator==(const DrawSettings&) const = default;
 };
 
 // The GPU copy of one Mesh: vertex and index buffers.
@@ -38,15 +40,25 @@ struct GpuMesh {
 // (slide "Simple model — Per-object: Transform from WS to MS").
 ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, float aspect);
 
+// How many frames may be in flight at once (the viewer's two): each has its own uniform slot.
+constexpr uint32_t kMaxFrameSlots = 2;
+
 class Renderer {
   public:
-    Renderer(const gpu::Context& context, gpu::ShaderCompiler& compiler);
+    Renderer(const gpu::Context& context, gpu::ShaderCompiler& compiler, VkPipelineCache cache = VK_NULL_HANDLE);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
+    // Everything a draw of `scene` with `settings` needs, made before any frame is recorded: the request
+    // checked (mode, variant, uvs), pipelines compiled, meshes and textures uploaded (one submit for all
+    // textures), descriptor sets written, uniform slots sized. Throws wrinkle::Error naming what is wrong
+    // and leaves what was already prepared usable: a failed request never breaks the last good one.
+    void prepare(const Scene& scene, const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples);
+
     // Records the draws of `scene` between target.beginRendering and endRendering (the caller owns those),
-    // using the uniform slot `frameSlot` (one per frame in flight).
+    // using the uniform slot `frameSlot` (one per frame in flight, < kMaxFrameSlots). Needs a prepare() of
+    // the same scene and settings; it records nothing and throws std::logic_error when that is missing.
     void recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCountFlagBits samples, float aspect,
                      const Scene& scene, const DrawSettings& settings, uint32_t frameSlot = 0);
 
@@ -65,6 +77,11 @@ class Renderer {
     // glslang's message and keeps the previous pipelines, so drawing goes on.
     std::optional<std::string> reloadShaders();
     std::size_t pipelineCount() const { return pipelines_.size(); }
+    std::size_t meshCount() const { return meshes_.size(); }
+    // Drops the GPU copies of meshes no scene holds any more (waits for the device first): the viewer calls
+    // it after switching scenes. The cache holds each mesh it uploaded, so an address is never reused while
+    // a buffer made for it may still be read by a frame in flight.
+    void releaseUnusedMeshes();
 
   private:
     struct UniformSlot {
@@ -75,23 +92,32 @@ class Renderer {
     // mode, brdf, variant, colour format, samples, double-sided, has a base-colour texture
     using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool, bool>;
 
-    VkPipeline pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
-                        bool doubleSided, bool baseTexture);
-    VkPipeline pipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples,
-                        const SceneObject& object);
+    struct DrawItem {
+        VkPipeline pipeline;
+        VkDescriptorSet material;
+        const GpuMesh* mesh;
+    };
+    static PipelineKey pipelineKey(const DrawSettings& settings, VkFormat colorFormat,
+                                   VkSampleCountFlagBits samples, const SceneObject& object);
+    VkPipeline pipeline(const PipelineKey& key);
     gpu::Handle<VkPipeline> buildPipeline(const PipelineKey& key);
-    const GpuMesh& gpuMesh(const std::shared_ptr<const Mesh>& mesh);
-    UniformSlot& uniformSlot(uint32_t frameSlot, std::size_t objectCount);
+    const GpuMesh& uploadMesh(const std::shared_ptr<const Mesh>& mesh);
+    void ensureUniformCapacity(std::size_t objectCount);
+    // The prepared pieces of every draw, looked up before a command is recorded; throws std::logic_error
+    // naming what prepare() did not make.
+    std::vector<DrawItem> preparedDraws(const Scene& scene, const DrawSettings& settings, VkFormat colorFormat,
+                                        VkSampleCountFlagBits samples) const;
 
     const gpu::Context& context_;
     gpu::ShaderCompiler& compiler_;
+    VkPipelineCache pipelineCache_;
     MaterialCache materials_;
     gpu::Handle<VkDescriptorSetLayout> setLayout_;
     gpu::Handle<VkPipelineLayout> pipelineLayout_;
     gpu::Handle<VkDescriptorPool> descriptorPool_;
     std::map<PipelineKey, gpu::Handle<VkPipeline>> pipelines_;
-    std::map<const Mesh*, std::pair<std::weak_ptr<const Mesh>, GpuMesh>> meshes_;
-    std::map<uint32_t, UniformSlot> slots_;
+    std::map<const Mesh*, std::pair<std::shared_ptr<const Mesh>, GpuMesh>> meshes_;
+    UniformSlot slots_[kMaxFrameSlots];
     VkDeviceSize uniformStride_ = 0;
 };
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <map>
 
-namespace wrinkle::app {
+namespace wrinkle::viewer {
 
 class ShaderWatcher {
   public:
@@ -22,4 +22,4 @@ class ShaderWatcher {
     std::chrono::steady_clock::time_point lastLook_;
 };
 
-} // namespace wrinkle::app
+} // namespace wrinkle::viewer

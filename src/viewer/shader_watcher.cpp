@@ -1,8 +1,8 @@
-#include "app/shader_watcher.h"
+#include "viewer/shader_watcher.h"
 
 #include <system_error>
 
-namespace wrinkle::app {
+namespace wrinkle::viewer {
 
 ShaderWatcher::ShaderWatcher(std::filesystem::path dir) : dir_(std::move(dir)), seen_(scan()) {
     lastLook_ = std::chrono::steady_clock::now();
@@ -28,4 +28,4 @@ bool ShaderWatcher::changed(std::chrono::milliseconds interval) {
     return true;
 }
 
-} // namespace wrinkle::app
+} // namespace wrinkle::viewer

@@ -1,4 +1,4 @@
-#include "app/viewer_window.h"
+#include "viewer/viewer_window.h"
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
@@ -6,7 +6,7 @@
 #include "core/error.h"
 #include "gpu/check.h"
 
-namespace wrinkle::app {
+namespace wrinkle::viewer {
 
 namespace {
 void initGlfwOnce() {
@@ -97,4 +97,4 @@ void ViewerWindow::onCursor(GLFWwindow* window, double x, double y) {
     self->lastX_ = x, self->lastY_ = y, self->haveCursor_ = true;
 }
 
-} // namespace wrinkle::app
+} // namespace wrinkle::viewer

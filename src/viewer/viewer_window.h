@@ -10,7 +10,7 @@
 
 struct GLFWwindow;
 
-namespace wrinkle::app {
+namespace wrinkle::viewer {
 
 struct FrameInput {
     std::vector<int> keysPressed; // GLFW key codes pressed this frame
@@ -49,4 +49,4 @@ class ViewerWindow {
     bool haveCursor_ = false;
 };
 
-} // namespace wrinkle::app
+} // namespace wrinkle::viewer

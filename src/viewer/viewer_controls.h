@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "app/viewer_window.h"
+#include "viewer/viewer_window.h"
 #include "render/renderer.h"
 #include "render/scene.h"
 
-namespace wrinkle::app {
+namespace wrinkle::viewer {
 
 struct ViewerState {
     render::DrawSettings settings;
@@ -33,4 +33,4 @@ void advanceLight(ViewerState& state, render::Scene& scene, float dt);
 
 std::string viewerTitle(const std::string& sceneName, const ViewerState& state, double msPerFrame);
 
-} // namespace wrinkle::app
+} // namespace wrinkle::viewer

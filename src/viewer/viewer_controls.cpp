@@ -1,4 +1,4 @@
-#include "app/viewer_controls.h"
+#include "viewer/viewer_controls.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,7 +9,7 @@
 #include "core/orbit_camera.h"
 #include "render/modes.h"
 
-namespace wrinkle::app {
+namespace wrinkle::viewer {
 
 namespace {
 constexpr float kRadiansPerPixel = 0.008f;
@@ -139,4 +139,4 @@ std::string viewerTitle(const std::string& sceneName, const ViewerState& state, 
     return text;
 }
 
-} // namespace wrinkle::app
+} // namespace wrinkle::viewer

@@ -1,0 +1,61 @@
+#include "render/render_session.h"
+
+#include "gpu/driver_environment.h"
+
+namespace wrinkle::render {
+
+RenderSession::RenderSession(const SessionOptions& options) {
+    // Find the shaders before starting Vulkan: a missing folder is reported without the driver's start-up cost.
+    auto shaderDir = gpu::findShaderDir(options.shaderDir);
+    gpu::ContextOptions contextOptions;
+    contextOptions.validation = options.validation;
+    contextOptions.printValidationMessages = options.printValidationMessages;
+    contextOptions.deviceName = options.deviceName;
+    contextOptions.instanceExtensions = options.instanceExtensions;
+    contextOptions.presentation = options.presentation;
+    context_ = std::make_unique<gpu::Context>(contextOptions);
+    std::optional<std::filesystem::path> cacheFile;
+    if (options.persistentPipelineCache)
+        if (auto root = gpu::cacheRoot()) cacheFile = gpu::PipelineCache::fileFor(*root, context_->properties());
+    pipelineCache_ = std::make_unique<gpu::PipelineCache>(*context_, cacheFile);
+    compiler_ = std::make_unique<gpu::ShaderCompiler>(shaderDir);
+    renderer_ = std::make_unique<Renderer>(*context_, *compiler_, pipelineCache_->get());
+}
+
+RenderSession::~RenderSession() {
+    // The renderer's pipelines go before the cache is saved and the device with it.
+    targets_.clear();
+    timer_.reset();
+    renderer_.reset();
+}
+
+gpu::RenderTarget& RenderSession::target(const gpu::TargetDesc& desc) {
+    TargetKey key{desc.width, desc.height, int(desc.encoding), int(desc.samples)};
+    auto& slot = targets_[key];
+    if (!slot) slot = std::make_unique<gpu::RenderTarget>(*context_, desc);
+    return *slot;
+}
+
+gpu::GpuTimer& RenderSession::timer() {
+    if (!timer_) timer_ = std::make_unique<gpu::GpuTimer>(*context_);
+    return *timer_;
+}
+
+std::unique_ptr<gpu::Swapchain> RenderSession::createSwapchain(VkSurfaceKHR surface, VkExtent2D extent,
+                                                               VkPresentModeKHR mode) {
+    return std::make_unique<gpu::Swapchain>(*context_, surface, extent, mode);
+}
+
+Image8 RenderSession::render(const Scene& scene, const DrawSettings& settings, int width, int height,
+                             VkSampleCountFlagBits samples) {
+    return renderer_->render(target({uint32_t(width), uint32_t(height), gpu::ColorEncoding::Srgb8, samples}), scene,
+                             settings);
+}
+
+ImageF RenderSession::renderLinear(const Scene& scene, const DrawSettings& settings, int width, int height,
+                                   VkSampleCountFlagBits samples) {
+    return renderer_->renderLinear(target({uint32_t(width), uint32_t(height), gpu::ColorEncoding::LinearHalf, samples}),
+                                   scene, settings);
+}
+
+} // namespace wrinkle::render

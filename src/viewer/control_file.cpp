@@ -1,0 +1,87 @@
+#include "viewer/control_file.h"
+
+#include <cctype>
+#include <charconv>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace wrinkle::viewer {
+
+std::vector<std::string> ControlFile::newLines() {
+    std::vector<std::string> lines;
+    std::ifstream in(path_, std::ios::binary);
+    if (!in) return lines;
+    in.seekg(std::streamoff(offset_));
+    std::string pending;
+    for (char c; in.get(c);) {
+        pending += c;
+        if (c == '\n') {
+            offset_ += pending.size();
+            pending.pop_back();
+            if (!pending.empty() && pending.back() == '\r') pending.pop_back();
+            if (!pending.empty()) lines.push_back(pending);
+            pending.clear();
+        }
+    }
+    return lines;
+}
+
+namespace {
+struct Arity {
+    std::size_t words;  // arguments after the verb
+    std::size_t numbers; // how many of them are positive integers (checked)
+};
+
+const std::map<std::string, Arity>& verbs() {
+    static const std::map<std::string, Arity> table = {
+        {"screenshot", {1, 0}}, {"reload", {0, 0}}, {"resize", {2, 2}}, {"mode", {1, 0}}, {"brdf", {1, 0}},
+        {"variant", {1, 0}},    {"set", {2, 0}},    {"frames", {1, 1}}, {"quit", {0, 0}}};
+    return table;
+}
+
+std::optional<int> positiveInt(const std::string& word) {
+    int value = 0;
+    auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (error != std::errc() || end != word.data() + word.size() || value < 1 || value > 100000) return std::nullopt;
+    return value;
+}
+} // namespace
+
+std::variant<ControlCommand, std::string> parseControlLine(const std::string& line) {
+    std::istringstream in(line);
+    ControlCommand command;
+    in >> command.verb;
+    auto it = verbs().find(command.verb);
+    if (it == verbs().end()) return "unknown command '" + command.verb + "' (see wrinkle view --help)";
+    const Arity& arity = it->second;
+    for (std::string word; in >> word;) command.args.push_back(word);
+    // `set`'s value is the rest of the line: file names may contain spaces.
+    if (command.verb == "set" && command.args.size() > 2) {
+        std::string value = line.substr(line.find(command.args[1], line.find(command.args[0]) + command.args[0].size()));
+        while (!value.empty() && std::isspace(static_cast<unsigned char>(value.back()))) value.pop_back();
+        command.args.resize(1);
+        command.args.push_back(value);
+    }
+    if (command.args.size() != arity.words)
+        return command.verb + " takes " + std::to_string(arity.words) + " argument(s), got " +
+               std::to_string(command.args.size());
+    for (std::size_t i = 0; i < arity.numbers; ++i) {
+        auto value = positiveInt(command.args[i]);
+        if (!value) return command.verb + ": '" + command.args[i] + "' is not a whole number from 1 to 100000";
+        command.numbers.push_back(*value);
+    }
+    return command;
+}
+
+const char* controlFileHelp() {
+    return R"(  --control FILE         read commands appended to FILE, one per line, and print "wrinkle view: done LINE"
+                         after each (a command that fails prints why first, and the viewer keeps drawing
+                         the last state that drew):
+                           screenshot PATH | reload | resize W H | mode NAME | brdf NAME | variant NAME |
+                           set OPTION VALUE (any scene flag of render, e.g. set normal map.png, set texture
+                           bricks, set scene model.glb) | frames N (draw N more, then say done) | quit
+)";
+}
+
+} // namespace wrinkle::viewer

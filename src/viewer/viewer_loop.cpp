@@ -1,0 +1,212 @@
+#include "viewer/viewer_loop.h"
+
+#include <cstdio>
+
+#include "core/error.h"
+#include "io/image_io.h"
+#include "shading_constants.h"
+
+namespace wrinkle::viewer {
+
+namespace {
+constexpr VkSampleCountFlagBits kSamples = VK_SAMPLE_COUNT_1_BIT;
+
+void sceneBounds(const render::Scene& scene, glm::vec3& lo, glm::vec3& hi) {
+    lo = glm::vec3(1e30f), hi = glm::vec3(-1e30f);
+    for (const auto& object : scene.objects)
+        for (const auto& v : object.mesh->vertices) {
+            glm::vec3 p = glm::vec3(object.model * glm::vec4(v.position, 1.0f));
+            lo = glm::min(lo, p), hi = glm::max(hi, p);
+        }
+}
+} // namespace
+
+void say(const std::string& text) {
+    std::printf("wrinkle view: %s\n", text.c_str());
+    std::fflush(stdout);
+}
+
+ViewerLoop::ViewerLoop(ViewerWindow& window, render::RenderSession& session, ViewerOptions options)
+    : window_(window), session_(session), options_(std::move(options)), watcher_(session.compiler().shaderDir()) {
+    swapchain_ = session.createSwapchain(window.createSurface(session.context().instance()), window.framebufferSize(),
+                                         options_.presentMode);
+    if (options_.control) control_.emplace(*options_.control);
+    state_.settings = good_ = options_.settings;
+    state_.initialCamera = options_.scene.camera;
+    state_.initialLight = options_.scene.light.position;
+    state_.animateLight = options_.animateLight;
+    sceneBounds(options_.scene, state_.boundsLo, state_.boundsHi);
+    // The first state must prepare, or there is nothing to draw: its error ends the command (exit 1).
+    session_.renderer().prepare(options_.scene, good_, swapchain_->format(), kSamples);
+}
+
+int ViewerLoop::run() {
+    auto last = std::chrono::steady_clock::now();
+    while (!window_.shouldClose() && !state_.quit && (options_.frames == 0 || drawn_ < options_.frames)) {
+        FrameInput input = window_.poll();
+        VkExtent2D extent = window_.framebufferSize();
+        applyInput(input, state_, options_.scene, float(extent.width) / float(std::max(1u, extent.height)));
+        handleControl();
+        reloadShadersIfAsked();
+        prepareRequested(); // keys change the request too: what does not prepare is reported and dropped
+        auto now = std::chrono::steady_clock::now();
+        float elapsed = std::chrono::duration<float>(now - last).count();
+        last = now;
+        advanceLight(state_, options_.scene, options_.dt > 0.0f ? options_.dt : elapsed);
+        drawOneFrame(extent, elapsed);
+    }
+    say("drew " + std::to_string(drawn_) + " frames, " + std::to_string(swapchain_->recreations()) +
+        " swapchain re-creations");
+    if (session_.validationMessages() > 0) {
+        std::fprintf(stderr, "wrinkle view: %d validation message(s)\n", session_.validationMessages());
+        return 1;
+    }
+    return 0;
+}
+
+void ViewerLoop::handleControl() {
+    if (!control_) return;
+    for (const std::string& line : control_->newLines()) {
+        auto parsed = parseControlLine(line);
+        if (auto* reason = std::get_if<std::string>(&parsed)) {
+            say("cannot do '" + line + "': " + *reason);
+            say("done " + line);
+            continue;
+        }
+        apply(std::get<ControlCommand>(parsed), line);
+    }
+}
+
+void ViewerLoop::apply(const ControlCommand& command, const std::string& line) {
+    const std::string& verb = command.verb;
+    if (verb == "screenshot") {
+        screenshotPath_ = command.args[0];
+        screenshotLine_ = line;
+        state_.screenshot = true;
+        return; // "done" once the picture is written
+    }
+    if (verb == "frames") {
+        framesUntilDone_ = command.numbers[0];
+        framesLine_ = line;
+        return;
+    }
+    if (verb == "reload") state_.reload = true;
+    if (verb == "resize") window_.resize(command.numbers[0], command.numbers[1]);
+    if (verb == "quit") state_.quit = true;
+    if (verb == "mode") state_.settings.mode = command.args[0];
+    if (verb == "variant") state_.settings.variant = command.args[0];
+    if (verb == "brdf") {
+        try {
+            state_.settings.brdf = render::parseBrdf(command.args[0]);
+        } catch (const Error& e) {
+            say(std::string("cannot use that BRDF: ") + e.what());
+        }
+    }
+    if (verb == "set") setSceneFlag(command.args[0], command.args[1]);
+    if (verb == "mode" || verb == "variant" || verb == "brdf") prepareRequested(); // its error before "done"
+    say("done " + line);
+}
+
+void ViewerLoop::setSceneFlag(const std::string& option, const std::string& value) {
+    if (!options_.rebuild) {
+        say("cannot set --" + option + ": this viewer has no scene source");
+        return;
+    }
+    auto flags = sceneFlags_;
+    std::erase_if(flags, [&](const auto& flag) { return flag.first == option; });
+    flags.emplace_back(option, value);
+    try {
+        render::Scene scene = options_.rebuild(flags);
+        session_.renderer().prepare(scene, state_.settings, swapchain_->format(), kSamples);
+        if (option != "scene") { // the same scene with other inputs: keep the view and the light
+            scene.camera = options_.scene.camera;
+            scene.light = options_.scene.light;
+        } else {
+            state_.initialCamera = scene.camera;
+            state_.initialLight = scene.light.position;
+        }
+        options_.scene = std::move(scene);
+        sceneFlags_ = std::move(flags);
+        sceneBounds(options_.scene, state_.boundsLo, state_.boundsHi);
+        session_.renderer().releaseUnusedMeshes();
+        say("set --" + option + " " + value);
+    } catch (const std::exception& e) {
+        say("cannot set --" + option + " " + value + ": " + e.what() + " (still drawing the last scene)");
+    }
+}
+
+bool ViewerLoop::prepareRequested() {
+    try {
+        session_.renderer().prepare(options_.scene, state_.settings, swapchain_->format(), kSamples);
+        good_ = state_.settings;
+        return true;
+    } catch (const Error& e) {
+        say("cannot draw " + state_.settings.mode + ": " + e.what() + " (still drawing " + good_.mode + ")");
+        state_.settings = good_;
+        return false;
+    }
+}
+
+void ViewerLoop::reloadShadersIfAsked() {
+    if (!state_.reload && !watcher_.changed()) return;
+    state_.reload = false;
+    if (auto error = session_.renderer().reloadShaders())
+        say("shader error, still drawing the last good shaders:\n" + *error);
+    else
+        say("shaders reloaded");
+}
+
+bool ViewerLoop::drawOneFrame(VkExtent2D extent, float elapsed) {
+    bool exitShot = options_.frames != 0 && drawn_ + 1 == options_.frames && options_.exitScreenshot;
+    bool wantShot = state_.screenshot || exitShot;
+    if (wantShot && !swapchain_->canScreenshot()) {
+        say("cannot take a screenshot: this window's surface does not allow copying its images");
+        if (!screenshotLine_.empty()) say("done " + screenshotLine_), screenshotLine_.clear();
+        state_.screenshot = wantShot = false;
+    }
+    const float clear[4] = {float(WRINKLE_BACKGROUND_R), float(WRINKLE_BACKGROUND_G), float(WRINKLE_BACKGROUND_B),
+                            1.0f};
+    Image8 shot;
+    bool presented = false;
+    try {
+        presented = swapchain_->drawFrame(extent, clear, [&](VkCommandBuffer cmd, uint32_t slot) {
+            float aspect = float(swapchain_->extent().width) / float(swapchain_->extent().height);
+            session_.renderer().recordDraws(cmd, swapchain_->format(), kSamples, aspect, options_.scene, good_, slot);
+        }, wantShot ? &shot : nullptr);
+    } catch (const std::exception& e) {
+        say(std::string("cannot draw this frame: ") + e.what()); // it was presented cleared; the loop goes on
+        return false;
+    }
+    if (!presented) return false; // resized or minimised: the swapchain was recreated, draw again
+    ++drawn_;
+    smoothedMs_ = smoothedMs_ == 0.0 ? elapsed * 1e3 : smoothedMs_ * 0.9 + elapsed * 1e3 * 0.1;
+    if (drawn_ % 15 == 0) window_.setTitle(viewerTitle(options_.sceneName, state_, smoothedMs_));
+    if (wantShot) finishScreenshot(shot);
+    frameDone();
+    return true;
+}
+
+void ViewerLoop::finishScreenshot(const Image8& shot) {
+    std::filesystem::path path = screenshotPath_          ? *screenshotPath_
+                                 : options_.exitScreenshot ? *options_.exitScreenshot
+                                                           : std::filesystem::path("wrinkle-screenshot.png");
+    try {
+        io::writeImage(path, shot);
+        if (screenshotLine_.empty()) say("screenshot " + path.string());
+    } catch (const std::exception& e) {
+        say(std::string("cannot write the screenshot: ") + e.what());
+    }
+    if (!screenshotLine_.empty()) say("done " + screenshotLine_);
+    state_.screenshot = false;
+    screenshotPath_.reset();
+    screenshotLine_.clear();
+}
+
+void ViewerLoop::frameDone() {
+    if (framesUntilDone_ > 0 && --framesUntilDone_ == 0) {
+        say("done " + framesLine_);
+        framesUntilDone_ = -1;
+    }
+}
+
+} // namespace wrinkle::viewer

@@ -1,0 +1,80 @@
+// The viewer's frame loop: input and control commands change a *requested* state; the renderer prepares it
+// (pipelines, textures, meshes) before any frame is acquired; only a state that prepared is drawn. A request
+// that fails is reported and dropped, and the last state that drew goes on drawing — nothing a person types
+// can leave a fence, semaphore or command buffer half-used.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "render/render_session.h"
+#include "render/scene.h"
+#include "viewer/control_file.h"
+#include "viewer/shader_watcher.h"
+#include "viewer/viewer_controls.h"
+#include "viewer/viewer_window.h"
+
+namespace wrinkle::viewer {
+
+// Rebuilds the scene from the command line with scene flags replaced (`set OPTION VALUE`): flag name without
+// "--" and value, in the order given. Throws wrinkle::Error (or a usage error) for a bad flag or file.
+using SceneRebuilder = std::function<render::Scene(const std::vector<std::pair<std::string, std::string>>&)>;
+
+struct ViewerOptions {
+    render::Scene scene;
+    render::DrawSettings settings;
+    std::string sceneName;
+    int frames = 0;   // 0: until the window closes
+    float dt = 0.0f;  // fixed light-animation step per frame; 0: wall-clock time
+    bool animateLight = false;
+    VkPresentModeKHR presentMode = VK_PRESENT_MODE_FIFO_KHR;
+    std::optional<std::filesystem::path> control;
+    std::optional<std::filesystem::path> exitScreenshot; // --screenshot: the last frame of a --frames run
+    SceneRebuilder rebuild;
+};
+
+class ViewerLoop {
+  public:
+    ViewerLoop(ViewerWindow& window, render::RenderSession& session, ViewerOptions options);
+    // Draws until the window closes, `quit`, or --frames; returns the exit status (1 on validation messages).
+    int run();
+
+  private:
+    void handleControl();
+    void apply(const ControlCommand& command, const std::string& line);
+    void setSceneFlag(const std::string& option, const std::string& value);
+    bool prepareRequested(); // adopts the requested state when it prepares; else reports and reverts
+    void reloadShadersIfAsked();
+    bool drawOneFrame(VkExtent2D extent, float elapsed);
+    void finishScreenshot(const Image8& shot);
+    void frameDone();
+
+    ViewerWindow& window_;
+    render::RenderSession& session_;
+    ViewerOptions options_;
+    std::unique_ptr<gpu::Swapchain> swapchain_;
+    ShaderWatcher watcher_;
+    std::optional<ControlFile> control_;
+    ViewerState state_;                  // what input asked for; settings may not have prepared yet
+    render::DrawSettings good_;          // the last settings that prepared
+    std::vector<std::pair<std::string, std::string>> sceneFlags_; // `set` flags that built the scene
+    int drawn_ = 0;
+    int framesUntilDone_ = -1;
+    std::string framesLine_;                              // the `frames N` line to answer when they are drawn
+    std::optional<std::filesystem::path> screenshotPath_; // a `screenshot PATH` not taken yet
+    std::string screenshotLine_;
+    double smoothedMs_ = 0.0;
+};
+
+// Prints a line "wrinkle view: TEXT" to stdout at once (the tests and scripts read it as it comes).
+void say(const std::string& text);
+
+} // namespace wrinkle::viewer
