@@ -256,6 +256,7 @@ void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) 
     submit.commandBufferInfoCount = 1;
     submit.pCommandBufferInfos = &cmdInfo;
     WRINKLE_VK(vkQueueSubmit2(queue_, 1, &submit, fence));
+    submissions_.fetch_add(1);
     WRINKLE_VK(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX));
 }
 

@@ -51,6 +51,8 @@ class Context {
 
     // Records `record` into a fresh command buffer, submits it and waits for it to finish.
     void submitAndWait(const std::function<void(VkCommandBuffer)>& record) const;
+    // How many submitAndWait calls this context has made (uploads are batched: the tests count them).
+    int submissionCount() const { return submissions_.load(); }
 
   private:
     static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -71,6 +73,7 @@ class Context {
     VkPhysicalDeviceProperties properties_{};
     VkPhysicalDeviceMemoryProperties memoryProperties_{};
     std::atomic<int> messageCount_{0};
+    mutable std::atomic<int> submissions_{0};
     mutable std::mutex messagesLock_;
     std::vector<std::string> messages_;
     bool printMessages_ = true;

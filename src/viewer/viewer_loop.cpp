@@ -36,6 +36,7 @@ ViewerLoop::ViewerLoop(ViewerWindow& window, render::RenderSession& session, Vie
     state_.initialLight = options_.scene.light.position;
     state_.animateLight = options_.animateLight;
     sceneBounds(options_.scene, state_.boundsLo, state_.boundsHi);
+    sceneTextured_ = render::findMode(good_.mode).needsUvs;
     // The first state must prepare, or there is nothing to draw: its error ends the command (exit 1).
     session_.renderer().prepare(options_.scene, good_, swapchain_->format(), kSamples);
 }
@@ -108,39 +109,50 @@ void ViewerLoop::apply(const ControlCommand& command, const std::string& line) {
 }
 
 void ViewerLoop::setSceneFlag(const std::string& option, const std::string& value) {
-    if (!options_.rebuild) {
-        say("cannot set --" + option + ": this viewer has no scene source");
-        return;
-    }
     auto flags = sceneFlags_;
     std::erase_if(flags, [&](const auto& flag) { return flag.first == option; });
     flags.emplace_back(option, value);
     try {
-        render::Scene scene = options_.rebuild(flags);
-        session_.renderer().prepare(scene, state_.settings, swapchain_->format(), kSamples);
-        if (option != "scene") { // the same scene with other inputs: keep the view and the light
-            scene.camera = options_.scene.camera;
-            scene.light = options_.scene.light;
-        } else {
-            state_.initialCamera = scene.camera;
-            state_.initialLight = scene.light.position;
-        }
-        options_.scene = std::move(scene);
+        if (!rebuildScene(flags, option != "scene")) return;
         sceneFlags_ = std::move(flags);
-        sceneBounds(options_.scene, state_.boundsLo, state_.boundsHi);
-        session_.renderer().releaseUnusedMeshes();
         say("set --" + option + " " + value);
     } catch (const std::exception& e) {
         say("cannot set --" + option + " " + value + ": " + e.what() + " (still drawing the last scene)");
     }
 }
 
+bool ViewerLoop::rebuildScene(const std::vector<std::pair<std::string, std::string>>& flags, bool keepView) {
+    if (!options_.rebuild) {
+        say("cannot change the scene: this viewer has no scene source");
+        return false;
+    }
+    auto withMode = flags;
+    withMode.emplace_back("mode", state_.settings.mode); // the scene `render --mode` builds for this mode
+    render::Scene scene = options_.rebuild(withMode);
+    session_.renderer().prepare(scene, state_.settings, swapchain_->format(), kSamples);
+    if (keepView) { // the same scene with other inputs: keep the view and the light
+        scene.camera = options_.scene.camera;
+        scene.light = options_.scene.light;
+    } else {
+        state_.initialCamera = scene.camera;
+        state_.initialLight = scene.light.position;
+    }
+    options_.scene = std::move(scene);
+    good_ = state_.settings;
+    sceneTextured_ = render::findMode(good_.mode).needsUvs;
+    sceneBounds(options_.scene, state_.boundsLo, state_.boundsHi);
+    session_.renderer().releaseUnusedMeshes();
+    return true;
+}
+
 bool ViewerLoop::prepareRequested() {
     try {
+        if (state_.settings.mode != good_.mode && render::findMode(state_.settings.mode).needsUvs != sceneTextured_)
+            return rebuildScene(sceneFlags_, true);
         session_.renderer().prepare(options_.scene, state_.settings, swapchain_->format(), kSamples);
         good_ = state_.settings;
         return true;
-    } catch (const Error& e) {
+    } catch (const std::exception& e) {
         say("cannot draw " + state_.settings.mode + ": " + e.what() + " (still drawing " + good_.mode + ")");
         state_.settings = good_;
         return false;

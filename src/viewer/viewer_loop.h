@@ -52,6 +52,10 @@ class ViewerLoop {
     void apply(const ControlCommand& command, const std::string& line);
     void setSceneFlag(const std::string& option, const std::string& value);
     bool prepareRequested(); // adopts the requested state when it prepares; else reports and reverts
+    // A mode that samples textures needs the scene `render --mode` would build for it (the default pattern
+    // on procedural scenes): the scene is rebuilt when a request crosses between textured and untextured
+    // modes, and by `set`. Throws what the rebuild or its prepare throws; false without a scene source.
+    bool rebuildScene(const std::vector<std::pair<std::string, std::string>>& flags, bool keepView);
     void reloadShadersIfAsked();
     bool drawOneFrame(VkExtent2D extent, float elapsed);
     void finishScreenshot(const Image8& shot);
@@ -66,6 +70,7 @@ class ViewerLoop {
     ViewerState state_;                  // what input asked for; settings may not have prepared yet
     render::DrawSettings good_;          // the last settings that prepared
     std::vector<std::pair<std::string, std::string>> sceneFlags_; // `set` flags that built the scene
+    bool sceneTextured_ = false; // built for a mode that samples textures
     int drawn_ = 0;
     int framesUntilDone_ = -1;
     std::string framesLine_;                              // the `frames N` line to answer when they are drawn

@@ -34,6 +34,9 @@ class GpuTest : public ::testing::Test {
                   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
     ImageF renderLinear(const render::Scene& scene, const render::DrawSettings& settings, int width, int height);
 
+    // For a test that provokes validation messages on purpose: they are expected, not a failure.
+    void acceptValidationMessagesSoFar() { messagesAtStart_ = context().validationMessageCount(); }
+
   private:
     int messagesAtStart_ = 0;
 };
