@@ -16,17 +16,17 @@ vec3 asStoredBytes(vec3 value) {
 void main() {
     vec3 value = vec3(0.0);
 #if defined(DEBUG_NORMAL)
-    value = normalize(inNormal) * 0.5 + 0.5;
+    value = perFragmentNormalize(inNormal) * 0.5 + 0.5; // variant no-fragment-normalize: shown unnormalised
 #elif defined(DEBUG_TANGENT)
-    value = normalize(inTangent) * 0.5 + 0.5;
+    value = perFragmentNormalize(inTangent) * 0.5 + 0.5;
 #elif defined(DEBUG_BITANGENT)
-    value = normalize(inBitangent) * 0.5 + 0.5;
+    value = perFragmentNormalize(inBitangent) * 0.5 + 0.5;
 #elif defined(DEBUG_HANDEDNESS)
     value = inHandedness < 0.0 ? vec3(1.0, 0.15, 0.1) : vec3(0.1, 0.8, 0.2); // red: mirrored (w = -1)
 #elif defined(DEBUG_UV)
     value = vec3(fract(inUv), 0.0);
 #elif defined(DEBUG_NORMALMAP_TEXEL)
-    value = texture(normalMap, inUv).rgb; // the raw texel, before the TBN
+    value = texture(normalMap, inUv).rgb; // the raw texel, before the TBN (srgb-normalmap: decoded as colour)
 #elif defined(DEBUG_HEIGHT)
     value = vec3(texture(heightMap, inUv).r);
 #endif

@@ -32,7 +32,9 @@ options:
   --strength S    how tall white stands above black, in texel widths (default 4). Slopes are height
                   differences times S per texel: at S = 255 a ramp rising one 8-bit step per texel
                   tilts 45 degrees; at S = 4 a black-to-white rise over 4 texels does. Float height
-                  maps: a height difference of 1.0 counts as S texels. Range (0, 1e6].
+                  maps: a height difference of 1.0 counts as S texels. Range (0, 1e6]. Also spelled
+                  --height-strength, render's name for it: both default to 4, so a map baked here and
+                  bump mapping from its height map (render --mode bump --height H) agree.
   --filter F      central (the lecture's, default) | sobel | scharr. All three are scaled to give the
                   same slope on a linear ramp; sobel and scharr also smooth across the gradient.
   --wrap W        repeat (tiling textures, default) | clamp (edge texels repeat outward)
@@ -76,7 +78,7 @@ bool samePath(const fs::path& a, const fs::path& b) {
 }
 
 Request parse(const std::vector<std::string>& argv) {
-    Args args(argv, {"y-up", "y-down", "invert", "help"}, {"strength", "filter", "wrap", "channel", "bits"});
+    Args args(argv, {"y-up", "y-down", "invert", "help"}, {"strength", "height-strength", "filter", "wrap", "channel", "bits"});
     if (args.positionals().size() != 2)
         throw UsageError("expects two paths, HEIGHT and NORMAL; got " + std::to_string(args.positionals().size()) +
                          " (see --help)");
@@ -86,9 +88,13 @@ Request parse(const std::vector<std::string>& argv) {
     r.format = outputFormat(r.output);
     if (samePath(r.input, r.output))
         throw UsageError("refusing to overwrite the height map " + r.input.string() + " with its normal map");
-    r.options.strength = args.getFloat("strength", 4.0f);
+    // --height-strength is render's name for the same quantity; --strength the short one.
+    if (args.has("strength") && args.has("height-strength"))
+        throw UsageError("--strength and --height-strength are the same option: give one");
+    const char* strengthFlag = args.has("height-strength") ? "height-strength" : "strength";
+    r.options.strength = args.getFloat(strengthFlag, kDefaultHeightStrength);
     if (!(r.options.strength > 0.0f) || r.options.strength > kMaxStrength)
-        throw UsageError("--strength must be in (0, 1e6], got " + args.get("strength", ""));
+        throw UsageError(std::string("--") + strengthFlag + " must be in (0, 1e6], got " + args.get(strengthFlag, ""));
     std::string filter = args.getChoice("filter", "central", {"central", "sobel", "scharr"});
     r.options.filter = filter == "sobel" ? HeightFilter::Sobel : filter == "scharr" ? HeightFilter::Scharr : HeightFilter::Central;
     r.options.wrap = args.getChoice("wrap", "repeat", {"repeat", "clamp"}) == "clamp" ? BorderWrap::Clamp : BorderWrap::Repeat;

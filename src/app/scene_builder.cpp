@@ -60,7 +60,8 @@ textures (used by bump, normalmap-*, debug-* and, for the albedo, fragment):
   --normal FILE          tangent-space normal map (data, never sRGB)
   --normal-convention C  gl (+Y up: OpenGL, glTF; default) or dx (DirectX: green flipped on load)
   --normal-scale S       glTF normal scale: normalize((n*2-1) * (S, S, 1)) (default 1)
-  --height-strength S    height of white above black in texels (default 16; as height2normal --strength)
+  --height-strength S    height of white above black in texels (default 4: the same quantity and default as
+                         height2normal --height-strength, so bump mapping agrees with the map it bakes)
 )";
 }
 
@@ -134,7 +135,7 @@ Material materialFlags(const Args& args) {
 render::MaterialMaps textureFileFlags(const Args& args) {
     render::MaterialMaps maps;
     maps.normalScale = args.getFloat("normal-scale", 1.0f);
-    maps.heightStrength = clampedFloat(args, "height-strength", 16.0f, 0.0f, 1e6f);
+    maps.heightStrength = clampedFloat(args, "height-strength", kDefaultHeightStrength, 0.0f, 1e6f);
     if (auto file = args.get("albedo")) maps.baseColor = std::make_shared<Image8>(toRgba8(io::readImage8(*file)));
     if (auto file = args.get("height")) maps.height = std::make_shared<ImageF>(io::readImageFloat(*file));
     if (auto file = args.get("normal")) {

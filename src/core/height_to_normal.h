@@ -31,8 +31,13 @@ enum class GreenAxis { YUp, YDown }; // YUp: OpenGL / glTF; YDown: DirectX
 // and looks texels up when the image is large enough to repay it. Every choice gives the same bits (tested).
 enum class GradientLookup { Auto, Always, Never };
 
+// The one default for "how tall white stands above black, in texels" everywhere wrinkle takes it:
+// `height2normal --strength`, `render --height-strength` (bump mapping from the same map) and the
+// procedural patterns. With one default, baking a map and bump mapping from it agree out of the box.
+constexpr float kDefaultHeightStrength = 4.0f;
+
 struct HeightToNormalOptions {
-    float strength = 4.0f; // height of white above black, in texels; finite, in (0, kMaxStrength]
+    float strength = kDefaultHeightStrength; // height of white above black, in texels; in (0, kMaxStrength]
     HeightFilter filter = HeightFilter::Central;
     BorderWrap wrap = BorderWrap::Repeat;
     GreenAxis green = GreenAxis::YUp;

@@ -135,21 +135,44 @@ void makeFlatNormals(Mesh& mesh) {
     for (std::size_t i = 0; i < mesh.indices.size(); ++i) mesh.indices[i] = std::uint32_t(i);
 }
 
-// Supplied tangents are used as they are when each has a non-zero xyz and w = +-1 (§3.7.2.1);
-// otherwise the primitive's tangents are all rebuilt (a mix would be a patchwork of conventions).
-bool useSuppliedTangents(Mesh& mesh, const std::vector<float>& t, const std::string& what,
-                         std::vector<std::string>& warnings) {
-    std::size_t bad = 0;
+// Supplied tangents are used as they are where each has a finite, non-zero xyz and w = +-1 (§3.7.2.1).
+// Returns the vertices whose value is not usable; their tangent is left untouched here.
+std::vector<std::size_t> applySuppliedTangents(Mesh& mesh, const std::vector<float>& t) {
+    std::vector<std::size_t> bad;
     for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
         glm::vec3 xyz(t[4 * i], t[4 * i + 1], t[4 * i + 2]);
         float w = t[4 * i + 3], length = glm::length(xyz);
-        if (!(length > 1e-6f) || std::abs(std::abs(w) - 1.0f) > 1e-3f) ++bad;
+        bool finite = std::isfinite(xyz.x) && std::isfinite(xyz.y) && std::isfinite(xyz.z) && std::isfinite(length);
+        if (!finite || !(length > 1e-6f) || !(std::abs(std::abs(w) - 1.0f) <= 1e-3f)) bad.push_back(i);
         else mesh.vertices[i].tangent = glm::vec4(xyz / length, w < 0.0f ? -1.0f : 1.0f);
     }
-    if (bad == 0) return true;
-    warnings.push_back(what + ": " + std::to_string(bad) +
-                       " TANGENT values have zero length or w other than +-1; all its tangents are rebuilt");
-    return false;
+    return bad;
+}
+
+// The vertices in `bad` get the frame the builder makes for them; the file's other tangents stay. The
+// builder runs on a copy (it may split vertices there): each repaired vertex takes its own index's frame.
+void repairTangents(Mesh& mesh, const std::vector<std::size_t>& bad) {
+    Mesh rebuilt = mesh;
+    buildTangentFrames(rebuilt);
+    for (std::size_t i : bad) mesh.vertices[i].tangent = rebuilt.vertices[i].tangent;
+}
+
+// Supplied TANGENT: kept where usable, repaired vertex by vertex where not; false when none was usable
+// (then the caller rebuilds them all).
+bool useSuppliedTangents(Mesh& mesh, const std::vector<float>& t, const std::string& what,
+                         std::vector<std::string>& warnings) {
+    std::vector<std::size_t> bad = applySuppliedTangents(mesh, t);
+    if (bad.empty()) return true;
+    std::string count = std::to_string(bad.size()) + " of " + std::to_string(mesh.vertices.size());
+    if (bad.size() == mesh.vertices.size()) {
+        warnings.push_back(what + ": " + count + " TANGENT values are zero-length, non-finite or have w other "
+                           "than +-1; all its tangents are rebuilt");
+        return false;
+    }
+    repairTangents(mesh, bad);
+    warnings.push_back(what + ": " + count + " TANGENT values are zero-length, non-finite or have w other than "
+                       "+-1; those vertices' frames are rebuilt, the file's other tangents are kept");
+    return true;
 }
 
 } // namespace

@@ -38,12 +38,16 @@ const std::vector<ModeInfo>& modes() {
 
 const std::vector<VariantInfo>& variants() {
     const std::vector<std::string> perFragment = {"fragment", "bump", "normalmap-object", "normalmap-tangent"};
-    const std::vector<std::string> normalMapped = {"normalmap-object", "normalmap-tangent"};
+    // The debug views that show a per-fragment normalised vector (or the raw normal-map texel) take the
+    // same wrong ways as the lit modes, so their goldens have twins of their own kind.
+    std::vector<std::string> unitVaryings = perFragment;
+    unitVaryings.insert(unitVaryings.end(), {"debug-normal", "debug-tangent", "debug-bitangent"});
+    const std::vector<std::string> normalMapped = {"normalmap-object", "normalmap-tangent", "debug-normalmap-texel"};
     const std::vector<std::string> framed = {"bump", "normalmap-object", "normalmap-tangent"};
     static const std::vector<VariantInfo> table = {
         {"normalize-per-vertex", "VARIANT_NORMALIZE_PER_VERTEX", perFragment,
          "Vertex - Light / View Position: do NOT normalize!"},
-        {"no-fragment-normalize", "VARIANT_NO_FRAGMENT_NORMALIZE", perFragment,
+        {"no-fragment-normalize", "VARIANT_NO_FRAGMENT_NORMALIZE", unitVaryings,
          "Per-fragment: Normalize all interpolated vectors!!!"},
         {"srgb-normalmap", "VARIANT_SRGB_NORMALMAP", normalMapped, "normal maps are data: sample them as UNORM",
          true},

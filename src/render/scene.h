@@ -10,6 +10,7 @@
 #include "core/brdf.h"
 #include "core/camera.h"
 #include "core/image.h"
+#include "core/height_to_normal.h"
 #include "core/mesh.h"
 
 namespace wrinkle::render {
@@ -28,7 +29,7 @@ struct MaterialMaps {
     std::shared_ptr<const Image8> normal;    // RGBA8 data: n = c * 2 - 1, green = +Y (OpenGL / glTF)
     std::shared_ptr<const ImageF> height;    // channel 0 in [0, 1], white = high
     float normalScale = 1.0f;                // glTF: normalize((n * 2 - 1) * vec3(s, s, 1))
-    float heightStrength = 4.0f;             // height of white above black, in texels (height_to_normal.h)
+    float heightStrength = kDefaultHeightStrength; // height of white above black, in texels (height_to_normal.h)
     bool clampToEdge = false;                // default: textures repeat
 };
 

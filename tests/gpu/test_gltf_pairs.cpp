@@ -105,6 +105,7 @@ TEST_F(GltfPairs, GeneratedTangentsShadeEveryPairAlike) {
 
 TEST_F(GltfPairs, MustFailTwinFlippedGreenBreaksThePairs) {
     PairReport r = measure(kTangentTest, "tangent-test-flip-green", {"--variant", "flip-green"});
+    EXPECT_EQ(r.pairs, 15) << "the twin found other cells: it compares nothing";
     EXPECT_GT(r.worstMean, 5.0 * kPairTolerance);
 }
 
@@ -113,11 +114,13 @@ TEST_F(GltfPairs, MirrorTestWithSuppliedAndWithRegeneratedTangents) {
     EXPECT_EQ(supplied.pairs, 30);
     EXPECT_LT(supplied.worstMean, kPairTolerance) << "worst pair " << supplied.worstPair;
     PairReport ours = measure(kMirrorTest, "mirror-test-regenerated", {"--regenerate-tangents"});
+    EXPECT_EQ(ours.pairs, 30);
     EXPECT_LT(ours.worstMean, kPairTolerance) << "worst pair " << ours.worstPair;
 }
 
 TEST_F(GltfPairs, MustFailTwinIgnoringHandednessBreaksTheMirroredPairs) {
     PairReport r = measure(kMirrorTest, "mirror-test-ignore-handedness", {"--variant", "ignore-handedness"});
+    EXPECT_EQ(r.pairs, 30) << "the twin found other cells: it compares nothing";
     EXPECT_GT(r.worstMean, 5.0 * kPairTolerance);
 }
 

@@ -1,7 +1,7 @@
 // The golden image suite: every case of tests/golden/cases.txt rendered and compared with its golden
 // image, and its must-fail twin compared with the same golden and tolerance (it must fail). On failure the
 // actual, diff and strip images and an HTML report land in <build>/test-output/golden/.
-// WRINKLE_UPDATE_GOLDENS=1 (scripts/update_goldens.sh) writes the goldens instead.
+// WRINKLE_UPDATE_GOLDENS=1 (scripts/update_goldens.sh, never under ctest) writes the goldens instead.
 #include <cstdlib>
 #include <fstream>
 
@@ -10,6 +10,8 @@
 #include "app/render_request.h"
 #include "compare/diff_images.h"
 #include "compare/metrics.h"
+#include "core/reference_renderer.h"
+#include "core/srgb.h"
 #include "gpu/golden_cases.h"
 #include "gpu/gpu_fixture.h"
 #include "io/image_io.h"
@@ -22,6 +24,9 @@ bool updating() {
     const char* v = std::getenv("WRINKLE_UPDATE_GOLDENS");
     return v != nullptr && std::string(v) == "1";
 }
+
+// ctest sets WRINKLE_UNDER_CTEST (tests/CMakeLists.txt): an update there would make every case pass.
+bool underCtest() { return std::getenv("WRINKLE_UNDER_CTEST") != nullptr; }
 
 std::filesystem::path reportDir() {
     const char* root = std::getenv("WRINKLE_TEST_OUTPUT");
@@ -73,6 +78,8 @@ class Golden : public GpuTest, public ::testing::WithParamInterface<GoldenCase> 
 TEST_P(Golden, MatchesItsGoldenAndItsTwinDoesNot) {
     const GoldenCase& c = GetParam();
     auto goldenPath = goldenDir() / (c.name + ".png");
+    ASSERT_FALSE(updating() && underCtest())
+        << "WRINKLE_UPDATE_GOLDENS is refused under ctest (it would pass every case): run scripts/update_goldens.sh";
     Image8 actual = renderCase(c.renderArgs);
     if (updating()) {
         io::writeImage(goldenPath, actual);
@@ -103,9 +110,9 @@ TEST_P(Golden, MatchesItsGoldenAndItsTwinDoesNot) {
 
     if (c.twin.empty()) return;
     std::vector<std::string> twinArgs = c.renderArgs;
-    if (c.twin.rfind("mode=", 0) == 0) {
-        twinArgs.push_back("--mode");
-        twinArgs.push_back(c.twin.substr(5));
+    if (auto eq = c.twin.find('='); eq != std::string::npos) { // FLAG=VALUE: the case's flag given another value
+        twinArgs.push_back("--" + c.twin.substr(0, eq));
+        twinArgs.push_back(c.twin.substr(eq + 1));
     } else {
         twinArgs.push_back("--variant");
         twinArgs.push_back(c.twin);
@@ -122,5 +129,57 @@ INSTANTIATE_TEST_SUITE_P(Cases, Golden, ::testing::ValuesIn(loadGoldenCases()),
                                  if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                              return name;
                          });
+
+} // namespace wrinkle::test
+
+namespace wrinkle::test {
+
+// A golden regenerated from broken code would pass its own case: two goldens are also held against the
+// exact CPU oracle (core/reference_renderer.h), straight from the files on disk, with the case's own
+// scene. The twin: the case's must-fail variant, rendered now, misses the same oracle bound.
+TEST_F(GpuTest, TwoGoldensAgreeWithTheExactCpuOracle) {
+    struct Check {
+        std::string name;
+        double minMean, maxMean; // the measured value with a margin each side
+        double maxAbs;
+    };
+    // Measured: sphere-fragment-bp 0.068 mean, max 1 (rounding); sphere-vertex-bp-t12 5.96 mean, max 122
+    // (per-vertex lighting on 12 rings, the lecture's "inaccurate": between the oracle curve's 7.7 at 8 rings
+    // and 2.8 at 16) — a golden regenerated with per-fragment lighting would be too close, hence a floor.
+    const std::vector<Check> checks = {{"sphere-fragment-bp", 0.0, 0.12, 1.0},
+                                       {"sphere-vertex-bp-t12", 5.0, 7.0, 140.0}};
+    for (const Check& check : checks) {
+        GoldenCase c;
+        for (const auto& candidate : loadGoldenCases())
+            if (candidate.name == check.name) c = candidate;
+        ASSERT_EQ(c.name, check.name) << "no golden case " << check.name;
+        app::RenderRequest r = requestFor(c.renderArgs);
+        ReferenceView view;
+        view.camera = r.scene.camera;
+        view.width = r.size.x, view.height = r.size.y;
+        view.light.position = r.scene.light.position;
+        view.light.radiance = r.scene.light.color * r.scene.light.intensity;
+        view.light.ambient = r.scene.ambient;
+        view.material = r.scene.objects[0].material;
+        view.brdf = r.settings.brdf;
+        Image8 exact = encodeSrgb8(renderReferenceSphere(view, {}));
+        Image8 golden = io::readImage8(goldenDir() / (c.name + ".png"));
+        auto m = compare::compareImages(exact, golden, compare::interiorMask(exact, golden, 1));
+        std::printf("%s golden vs oracle: %s\n", c.name.c_str(), compare::describe(m).c_str());
+        EXPECT_GT(m.pixels, r.size.x * r.size.y / 4);
+        auto within = [&](const compare::Metrics& x) {
+            return x.meanAbs >= check.minMean && x.meanAbs <= check.maxMean && x.maxAbs <= check.maxAbs;
+        };
+        EXPECT_TRUE(within(m)) << c.name << ": " << compare::describe(m);
+
+        std::vector<std::string> twinArgs = c.renderArgs;
+        if (c.twin.rfind("mode=", 0) == 0) twinArgs.insert(twinArgs.end(), {"--mode", c.twin.substr(5)});
+        else twinArgs.insert(twinArgs.end(), {"--variant", c.twin});
+        app::RenderRequest t = requestFor(twinArgs);
+        Image8 wrong = render(t.scene, t.settings, t.size.x, t.size.y, t.samples);
+        auto twin = compare::compareImages(exact, wrong, compare::interiorMask(exact, wrong, 1));
+        EXPECT_FALSE(within(twin)) << c.name << "'s twin " << c.twin << " passed the oracle: " << compare::describe(twin);
+    }
+}
 
 } // namespace wrinkle::test

@@ -73,13 +73,16 @@ TEST_F(Oracle, FragmentLightingMatchesTheRayCastSphere) {
     for (Brdf brdf : {Brdf::BlinnPhong, Brdf::CookTorrance}) {
         auto m = versusSphere(256, "fragment", brdf);
         std::printf("fragment vs exact sphere, %s: %s\n", render::brdfName(brdf).c_str(), compare::describe(m).c_str());
-        EXPECT_LE(m.meanAbs, 1.0) << compare::describe(m);
+        // Measured 0.083 mean, max 1 for both BRDFs (8-bit rounding of the same value on two paths).
+        EXPECT_LE(m.meanAbs, 0.15) << compare::describe(m);
+        EXPECT_LE(m.maxAbs, 1.0) << compare::describe(m);
         EXPECT_GT(m.pixels, kSize * kSize / 3);
     }
 }
 
 TEST_F(Oracle, MustFailTwinUnnormalisedFragmentVectorsMissTheSphere) {
     auto m = versusSphere(256, "fragment", Brdf::BlinnPhong, "no-fragment-normalize");
+    EXPECT_GT(m.meanAbs, 0.15) << "the oracle's own bound passes the wrong way: " << compare::describe(m);
     EXPECT_GT(m.meanAbs, 4.0) << compare::describe(m);
 }
 
@@ -117,7 +120,11 @@ TEST_F(Oracle, NormalMappedQuadMatchesPerPixelCpuShading) {
             Image8 gpu = render(scene, {mode, brdf, "none"}, kSize, kSize);
             auto m = compare::compareImages(exact, gpu, compare::interiorMask(exact, gpu, 1));
             std::printf("%s vs CPU quad, %s: %s\n", mode, render::brdfName(brdf).c_str(), compare::describe(m).c_str());
-            EXPECT_LE(m.meanAbs, 1.0) << compare::describe(m);
+            // Measured: Blinn-Phong 0.54 mean, max 5 (the 512-texel map vs the analytic normal at a sharp
+            // highlight); Cook-Torrance 0.19, max 2.
+            EXPECT_LE(m.meanAbs, brdf == Brdf::BlinnPhong ? 0.8 : 0.3) << compare::describe(m);
+            EXPECT_LE(m.maxAbs, brdf == Brdf::BlinnPhong ? 8.0 : 4.0) << compare::describe(m);
+            EXPECT_GT(m.pixels, kSize * kSize / 2);
             Image8 flipped = render(scene, {mode, brdf, "flip-green"}, kSize, kSize);
             auto twin = compare::compareImages(exact, flipped, compare::interiorMask(exact, flipped, 1));
             EXPECT_GT(twin.meanAbs, 3.0) << "flip-green passed the oracle: " << compare::describe(twin);
@@ -151,8 +158,10 @@ TEST_F(Oracle, LightingInModelSpaceIsExactForRigidMotions) {
         auto twin = compare::compareImages(b, c, compare::interiorMask(b, c, 1));
         std::printf("model-space vs pre-transformed, %s: %s\n", render::brdfName(brdf).c_str(),
                     compare::describe(same).c_str());
-        EXPECT_LE(same.meanAbs, 0.1) << compare::describe(same);
-        EXPECT_LE(same.maxAbs, 2.0) << compare::describe(same);
+        // Measured 0.000 mean, max 1 (one pixel of 7236).
+        EXPECT_LE(same.meanAbs, 0.01) << compare::describe(same);
+        EXPECT_LE(same.maxAbs, 1.0) << compare::describe(same);
+        EXPECT_GT(same.pixels, 4000);
         EXPECT_GT(twin.meanAbs, 3.0) << "forgetting M^-1 went unnoticed: " << compare::describe(twin);
     }
 }

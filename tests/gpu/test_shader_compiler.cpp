@@ -12,20 +12,27 @@ namespace wrinkle::test {
 
 TEST_F(GpuTest, EveryModeBrdfAndVariantCompilesAndBuildsAPipeline) {
     int built = 0;
+    render::Renderer fresh(context(), compiler()); // its own pipeline map: nothing another test built counts
     for (const auto& mode : render::modes()) {
         for (Brdf brdf : {Brdf::BlinnPhong, Brdf::CookTorrance}) {
             std::vector<std::string> variants{"none"};
             for (const auto& v : render::variants())
                 if (std::find(v.modes.begin(), v.modes.end(), mode.name) != v.modes.end()) variants.push_back(v.name);
             for (const auto& variant : variants) {
-                EXPECT_NO_THROW(renderer().preparePipeline({mode.name, brdf, variant}, VK_FORMAT_R8G8B8A8_SRGB,
+                EXPECT_NO_THROW(fresh.preparePipeline({mode.name, brdf, variant}, VK_FORMAT_R8G8B8A8_SRGB,
                                                            VK_SAMPLE_COUNT_1_BIT))
                     << mode.name << " " << render::brdfName(brdf) << " " << variant;
                 ++built;
             }
         }
     }
-    EXPECT_GE(built, int(render::modes().size()) * 2);
+    // Counted by hand from the tables (render/modes.cpp): 13 modes, and variants applying to 4 (normalize-per-
+    // vertex) + 7 (no-fragment-normalize, debug views included) + 3 (srgb-normalmap) + 3 (flip-green) + 3
+    // (ignore-handedness) modes: (13 + 20) x 2 BRDFs = 66 combinations. A variant dropped from a mode fails.
+    EXPECT_EQ(built, 66);
+    // Each combination is a pipeline of its own (x2: with and without a base-colour texture), none folded
+    // into another: the defines reach the key.
+    EXPECT_EQ(fresh.pipelineCount(), std::size_t(2 * built));
 }
 
 TEST(ShaderCompiler, ErrorsNameTheFileAndLine) {

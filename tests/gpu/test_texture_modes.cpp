@@ -1,6 +1,7 @@
 // Slides "Bump Mapping", "Normal Mapping in object space / in tangent space": the three texture-space modes
 // agree where the lecture says they must, and every wrong-way variant is caught by the same comparison.
 #include <cmath>
+#include <map>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -64,8 +65,10 @@ TEST_F(TextureModes, ObjectAndTangentSpaceNormalMappingAgree) {
             RecordProperty(torus ? "torus_max" : "sphere_max", int(m.maxAbs));
             std::printf("object vs tangent, %s %s: %s\n", torus ? "torus" : "sphere", render::brdfName(brdf).c_str(),
                         compare::describe(m).c_str());
-            EXPECT_LE(m.meanAbs, 1.0) << compare::describe(m);
-            EXPECT_GT(m.pixels, kSize * kSize / 8);
+            // Measured 0.012-0.020 mean, max 1 (rounding where the two TBN paths differ in the last bit).
+            EXPECT_LE(m.meanAbs, 0.04) << compare::describe(m);
+            EXPECT_LE(m.maxAbs, 1.0) << compare::describe(m);
+            EXPECT_GT(m.pixels, kSize * kSize / 2);
         }
     }
 }
@@ -79,7 +82,9 @@ TEST_F(TextureModes, BumpFromHeightsAgreesWithTheBakedNormalMap) {
             auto m = compareModes(bump, {"bump", brdf, "none"}, baked, {"normalmap-tangent", brdf, "none"});
             std::printf("bump vs baked %s, %s: %s\n", toString(pattern).c_str(), render::brdfName(brdf).c_str(),
                         compare::describe(m).c_str());
-            EXPECT_LE(m.meanAbs, 2.0) << compare::describe(m);
+            // Measured: sine 0.18-0.21, rivets 0.90-1.16 (the rivets' rims are sharper than one texel).
+            EXPECT_LE(m.meanAbs, pattern == Pattern::Sine ? 0.35 : 1.6) << compare::describe(m);
+            EXPECT_GT(m.pixels, kSize * kSize / 2);
         }
     }
 }
@@ -94,15 +99,26 @@ TEST_F(TextureModes, EveryVariantDiffersMeasurablyFromTheCorrectMode) {
     closeLight.light.position = {0.2f, 0.1f, 0.3f};
     render::Scene mirrored = texturedScene(makeMirroredStrip(16), Pattern::Rivets);
     mirrored.camera.eye = {0.0f, 0.0f, 3.2f};
+    // Each variant's own floor, about 70 % of the smallest mean measured over its modes (lavapipe, 256-bit):
+    const std::map<std::string, double> floors = {
+        {"normalize-per-vertex", 5.0},   // measured 7.03-7.05
+        {"no-fragment-normalize", 6.5},  // measured 9.37 (fragment) - 18.7 (bump)
+        {"srgb-normalmap", 40.0},        // measured 56.8-57.2
+        {"flip-green", 13.0},            // measured 18.2-20.1
+        {"ignore-handedness", 10.0},     // measured 14.6-17.1
+    };
     for (const auto& variant : render::variants()) {
+        ASSERT_TRUE(floors.count(variant.name)) << "no floor for the new variant " << variant.name;
+        double floor = floors.at(variant.name);
         const render::Scene& scene = variant.name == "ignore-handedness"      ? mirrored
                                      : variant.name == "normalize-per-vertex" ? closeLight
                                                                               : sphere;
         for (const auto& mode : variant.modes) {
+            if (render::findMode(mode).debugView) continue; // the debug views' twins are golden cases
             auto m = compareModes(scene, {mode, Brdf::BlinnPhong, "none"}, scene, {mode, Brdf::BlinnPhong, variant.name});
             std::printf("%s in %s: %s\n", variant.name.c_str(), mode.c_str(), compare::describe(m).c_str());
-            EXPECT_GT(m.meanAbs, 1.5) << variant.name << " in " << mode << " is indistinguishable: "
-                                      << compare::describe(m);
+            EXPECT_GT(m.meanAbs, floor) << variant.name << " in " << mode << " is weaker than measured: "
+                                        << compare::describe(m);
         }
     }
 }

@@ -3,6 +3,7 @@
 // loader converts gives the same triangles, and what it cannot draw is refused with one line naming the file.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -236,4 +237,47 @@ TEST(GltfHandwritten, LoopsInTheNodeTreeAreRefused) {
 }
 
 } // namespace
+} // namespace wrinkle::io
+
+namespace wrinkle::io {
+
+// Issue 13: one bad supplied tangent used to discard all of them. Now only the bad vertices are rebuilt.
+TEST(GltfHandwritten, OneBadSuppliedTangentIsRepairedAndTheFilesOthersAreKept) {
+    auto dir = test::outputDir("GltfOneBadTangent");
+    test::QuadData q;
+    // The file's tangents lean 30 degrees off dP/du = +x (a frame the builder would never make), w = +1;
+    // vertex 2's is zero-length, vertex 3's has w = 0.5. (A NaN refuses the whole file: glTF-Validator's
+    // ACCESSOR_INVALID_FLOAT is an error.)
+    const float c = std::cos(0.5236f), s = std::sin(0.5236f);
+    std::vector<float> tangents{c, s, 0, 1, c, s, 0, 1, 0, 0, 0, 1, c, s, 0, 0.5f};
+    GltfBuilder b;
+    Json attributes = {{"POSITION", b.floats(q.positions, "VEC3")},
+                       {"NORMAL", b.floats(q.normals, "VEC3")},
+                       {"TEXCOORD_0", b.floats(q.uvs, "VEC2")},
+                       {"TANGENT", b.floats(tangents, "VEC4")}};
+    b.mesh({GltfBuilder::primitive(attributes, b.add(q.indices, kU32, "SCALAR"))});
+    auto path = b.write(dir, "bad_tangent");
+
+    GltfScene scene = loadGltf(path);
+    ASSERT_EQ(scene.primitives.size(), 1u);
+    const Mesh& m = *scene.primitives[0].mesh;
+    ASSERT_EQ(m.vertices.size(), 4u) << "repair must not change the topology";
+    EXPECT_EQ(scene.primitives[0].tangents, TangentSource::Supplied);
+    for (std::size_t i : {0u, 1u}) // kept exactly as the file has them
+        EXPECT_EQ(m.vertices[i].tangent, glm::vec4(c, s, 0, 1)) << "vertex " << i;
+    for (std::size_t i : {2u, 3u}) { // rebuilt: the builder's dP/du = +x
+        EXPECT_NEAR(glm::length(glm::vec3(m.vertices[i].tangent) - glm::vec3(1, 0, 0)), 0.0f, 1e-6f) << i;
+        EXPECT_EQ(m.vertices[i].tangent.w, 1.0f);
+    }
+    bool said = false;
+    for (const auto& w : scene.warnings) said = said || w.find("2 of 4 TANGENT values") != std::string::npos;
+    EXPECT_TRUE(said) << "the warning does not say how many were repaired";
+
+    // The twin: the real loader told to regenerate (the old all-or-nothing outcome) loses the file's frames.
+    GltfLoadOptions regenerate;
+    regenerate.regenerateTangents = true;
+    GltfScene rebuilt = loadGltf(path, regenerate);
+    EXPECT_GT(glm::length(glm::vec3(rebuilt.primitives[0].mesh->vertices[0].tangent) - glm::vec3(c, s, 0)), 0.4f);
+}
+
 } // namespace wrinkle::io
