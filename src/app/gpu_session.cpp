@@ -19,8 +19,9 @@ const char* gpuOptionsHelp() {
   --validation           enable VK_LAYER_KHRONOS_validation with synchronization validation (also
                          WRINKLE_VALIDATION=1); any message fails the run
   --shader-dir DIR       shader folder (default: next to the binary, then <prefix>/share/wrinkle/shaders)
-  --no-cache             neither read nor write the pipeline cache ($XDG_CACHE_HOME/wrinkle, else
-                         ~/.cache/wrinkle: pipelines-<device's pipelineCacheUUID>.bin)
+  --no-cache             neither read nor write wrinkle's caches ($XDG_CACHE_HOME/wrinkle, else
+                         ~/.cache/wrinkle): pipelines-<device's pipelineCacheUUID>.bin and spirv/ (compiled
+                         shaders, keyed by the glslang version, the defines and every shader file's bytes)
 caches: with LP_NATIVE_VECTOR_WIDTH set and MESA_SHADER_CACHE_DIR not, wrinkle gives llvmpipe a shader
   cache of that width's own (<cache>/mesa-lp<width>): Mesa 22.3 reuses code compiled for another width,
   which overruns its vertex buffers.
@@ -36,7 +37,7 @@ std::unique_ptr<render::RenderSession> openRenderSession(const Args& args,
     if (auto dir = args.get("shader-dir")) options.shaderDir = std::filesystem::path(*dir);
     options.instanceExtensions = instanceExtensions;
     options.presentation = presentation;
-    options.persistentPipelineCache = !args.flag("no-cache");
+    options.persistentCaches = !args.flag("no-cache");
     return std::make_unique<render::RenderSession>(options);
 }
 

@@ -1,4 +1,6 @@
 // wrinkle: the normal-mapping lecture, executable. Dispatches to one sub-command per verb.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -7,6 +9,7 @@
 #include "app/args.h"
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/timings.h"
 
 namespace {
 constexpr const char* kUsage = R"(usage: wrinkle COMMAND [options]   (wrinkle COMMAND --help for its options)
@@ -18,7 +21,25 @@ commands:
   compare        compare two images: metrics, thresholds, diff pictures (exit 1 when over)
   bench          GPU time per frame of each mode, against flat in the same run
   view           interactive viewer (GLFW window): orbit camera, mode keys, hot reload, screenshots
+
+every command takes --timings: at the end it prints where its time went, phase by phase, on stderr
 )";
+
+// Runs the command; prints "--timings" at the end, whatever way it ends.
+struct TimingsReport {
+    std::string command;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    ~TimingsReport() {
+        if (!wrinkle::timings::enabled()) return;
+        double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        auto entries = wrinkle::timings::report();
+        double timed = 0.0;
+        for (const auto& e : entries) timed += e.milliseconds;
+        std::fprintf(stderr, "wrinkle %s: timings: %s; other %.1f ms; total %.1f ms from main (phases run on worker "
+                     "threads add up over the threads)\n",
+                     command.c_str(), wrinkle::timings::describe(entries).c_str(), std::max(0.0, total - timed), total);
+    }
+};
 } // namespace
 
 int main(int argc, char** argv) {
@@ -29,6 +50,11 @@ int main(int argc, char** argv) {
     }
     std::string command = args[0];
     args.erase(args.begin());
+    if (auto at = std::find(args.begin(), args.end(), "--timings"); at != args.end()) {
+        args.erase(at);
+        wrinkle::timings::enable(true);
+    }
+    TimingsReport timingsReport{command};
     try {
         if (command == "render") return wrinkle::app::runRender(args);
         if (command == "height2normal") return wrinkle::app::runHeight2Normal(args);

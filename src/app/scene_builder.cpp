@@ -2,6 +2,8 @@
 // file (app/gltf_scene.h), a camera, one point light, a material and its maps.
 #include "app/scene_builder.h"
 
+#include "core/timings.h"
+
 #include <algorithm>
 #include <memory>
 
@@ -69,6 +71,7 @@ std::vector<std::string> proceduralSceneNames() { return {"sphere", "torus", "pl
 
 namespace {
 std::shared_ptr<const Mesh> proceduralMesh(const std::string& name, int tessellation) {
+    timings::Scope timed("mesh");
     if (name == "sphere") return std::make_shared<Mesh>(makeUvSphere(2 * tessellation, tessellation));
     if (name == "torus") return std::make_shared<Mesh>(makeTorus(2 * tessellation, tessellation));
     if (name == "plane") return std::make_shared<Mesh>(makePlane(tessellation));

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "core/timings.h"
 #include "gpu/check.h"
 #include "gpu/driver_environment.h"
 
@@ -30,6 +31,7 @@ bool hasLayer(const char* name) {
 } // namespace
 
 Context::Context(const ContextOptions& options) : printMessages_(options.printValidationMessages) {
+    timings::Scope timed("device");
     try {
         createInstance(options);
         pickPhysicalDevice(options.deviceName);

@@ -1,5 +1,6 @@
 #include "gpu/pipeline.h"
 
+#include "core/timings.h"
 #include "gpu/check.h"
 
 namespace wrinkle::gpu {
@@ -98,6 +99,7 @@ Handle<VkPipeline> createGraphicsPipeline(const Context& context, const Pipeline
     info.pDynamicState = &dynamic;
     info.layout = desc.layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
+    timings::Scope timed("pipeline");
     WRINKLE_VK(vkCreateGraphicsPipelines(context.device(), desc.cache, 1, &info, nullptr, &pipeline));
     VkDevice device = context.device();
     return {pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); }};

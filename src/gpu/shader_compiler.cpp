@@ -6,10 +6,13 @@
 #include <sstream>
 
 #include <glslang/Public/ResourceLimits.h>
+#include <glslang/build_info.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 
 #include "core/error.h"
+#include "core/timings.h"
+#include "core/timings.h"
 
 namespace wrinkle::gpu {
 namespace {
@@ -76,7 +79,8 @@ void initializeGlslangOnce() {
 
 } // namespace
 
-ShaderCompiler::ShaderCompiler(std::filesystem::path shaderDir) : shaderDir_(std::move(shaderDir)) {
+ShaderCompiler::ShaderCompiler(std::filesystem::path shaderDir, std::optional<std::filesystem::path> spirvCacheDir)
+    : shaderDir_(std::move(shaderDir)), disk_(std::move(spirvCacheDir)) {
     initializeGlslangOnce();
 }
 
@@ -89,6 +93,21 @@ const std::vector<uint32_t>& ShaderCompiler::compile(const std::string& file, Vk
     }
     std::string key = file + "|" + std::to_string(int(stage)) + "|" + preamble;
     if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+    std::string diskKey;
+    if (disk_.enabled()) {
+        if (folderDigest_.empty()) folderDigest_ = shaderFolderDigest(shaderDir_);
+        Digest digest;
+        for (const std::string& part : {std::string(glslang::GetGlslVersionString()),
+                                        std::to_string(GLSLANG_VERSION_MAJOR) + "." + std::to_string(GLSLANG_VERSION_MINOR) +
+                                            "." + std::to_string(GLSLANG_VERSION_PATCH),
+                                        folderDigest_, key})
+            digest.add(part);
+        diskKey = digest.hex();
+        timings::Scope timed("compile (cached)");
+        if (auto stored = disk_.load(diskKey)) return cache_.emplace(key, std::move(*stored)).first->second;
+    }
+    timings::Scope timed("compile");
+    ++compilations_;
 
     std::filesystem::path path = shaderDir_ / file;
     auto source = readText(path);
@@ -117,6 +136,7 @@ const std::vector<uint32_t>& ShaderCompiler::compile(const std::string& file, Vk
     glslang::SpvOptions options;
     options.validate = false;
     glslang::GlslangToSpv(*program.getIntermediate(lang), spirv, &options);
+    if (!diskKey.empty()) disk_.store(diskKey, spirv);
     return cache_.emplace(key, std::move(spirv)).first->second;
 }
 

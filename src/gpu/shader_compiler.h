@@ -11,6 +11,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "gpu/spirv_cache.h"
+
 namespace wrinkle::gpu {
 
 // Where the shaders are: `explicitDir` (--shader-dir), $WRINKLE_SHADER_DIR, next to the executable
@@ -20,19 +22,29 @@ std::filesystem::path findShaderDir(const std::optional<std::filesystem::path>& 
 
 class ShaderCompiler {
   public:
-    explicit ShaderCompiler(std::filesystem::path shaderDir);
+    // `spirvCacheDir`: where compiled modules are kept between runs (gpu/spirv_cache.h); nullopt: nowhere.
+    explicit ShaderCompiler(std::filesystem::path shaderDir,
+                            std::optional<std::filesystem::path> spirvCacheDir = std::nullopt);
 
     // `file` is relative to the shader folder; `defines` are "NAME" or "NAME=VALUE".
     // Throws wrinkle::Error with glslang's messages (file:line) on failure.
     const std::vector<uint32_t>& compile(const std::string& file, VkShaderStageFlagBits stage,
                                          const std::vector<std::string>& defines);
-    void clearCache() { cache_.clear(); }
+    // Forgets what was compiled in this process (hot reload); the disk cache's keys follow the new sources.
+    void clearCache() {
+        cache_.clear();
+        folderDigest_.clear();
+    }
+    int compilations() const { return compilations_; } // glslang runs, not counting disk-cache hits
     const std::filesystem::path& shaderDir() const { return shaderDir_; }
     std::size_t cacheSize() const { return cache_.size(); }
 
   private:
     std::filesystem::path shaderDir_;
     std::map<std::string, std::vector<uint32_t>> cache_;
+    SpirvCache disk_;
+    std::string folderDigest_; // of the shader folder, taken at the first compile after clearCache()
+    int compilations_ = 0;
 };
 
 } // namespace wrinkle::gpu

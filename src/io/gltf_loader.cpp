@@ -11,6 +11,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.h"
+#include "core/timings.h"
 #include "core/spaces.h"
 #include "io/gltf_convert.h"
 
@@ -237,6 +238,7 @@ void computeBounds(GltfScene& scene) {
 } // namespace
 
 GltfScene loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options) {
+    timings::Scope timed("load");
     Source source{path, options.limits};
     std::vector<std::string> warnings;
     tinygltf::Model model = gltf::readDocument(source, warnings);

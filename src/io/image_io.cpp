@@ -10,6 +10,7 @@
 
 
 #include "core/error.h"
+#include "core/timings.h"
 #include "io/atomic_file.h"
 #include "io/image_backend.h"
 #include "io/png_codec.h"
@@ -109,25 +110,31 @@ ImageInfo readImageInfo(const fs::path& path, const ImageLimits& limits) {
 }
 
 ImageF readImageFloat(const fs::path& path, const ImageLimits& limits) {
+    timings::Scope timed("decode");
     if (checkReadable(path)) return png::toImage<float>(decodePng(path, limits));
     return imageBackend().readFloat(path, limits);
 }
 Image8 readImage8(const fs::path& path, const ImageLimits& limits) {
+    timings::Scope timed("decode");
     if (checkReadable(path)) return png::toImage<std::uint8_t>(decodePng(path, limits));
     return imageBackend().read8(path, limits);
 }
 Image16 readImage16(const fs::path& path, const ImageLimits& limits) {
+    timings::Scope timed("decode");
     if (checkReadable(path)) return png::toImage<std::uint16_t>(decodePng(path, limits));
     return imageBackend().read16(path, limits);
 }
 
 void writeImage(const fs::path& path, const Image8& image, const WriteOptions& options) {
+    timings::Scope timed("encode+write");
     writeAtomically(path, image, options, [&](const fs::path& file) { imageBackend().write8(file, path, image, options); });
 }
 void writeImage(const fs::path& path, const Image16& image, const WriteOptions& options) {
+    timings::Scope timed("encode+write");
     writeAtomically(path, image, options, [&](const fs::path& file) { imageBackend().write16(file, path, image, options); });
 }
 void writeImage(const fs::path& path, const ImageF& image, const WriteOptions& options) {
+    timings::Scope timed("encode+write");
     writeAtomically(path, image, options,
                     [&](const fs::path& file) { imageBackend().writeFloat(file, path, image, options); });
 }

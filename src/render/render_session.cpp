@@ -14,11 +14,14 @@ RenderSession::RenderSession(const SessionOptions& options) {
     contextOptions.instanceExtensions = options.instanceExtensions;
     contextOptions.presentation = options.presentation;
     context_ = std::make_unique<gpu::Context>(contextOptions);
-    std::optional<std::filesystem::path> cacheFile;
-    if (options.persistentPipelineCache)
-        if (auto root = gpu::cacheRoot()) cacheFile = gpu::PipelineCache::fileFor(*root, context_->properties());
+    std::optional<std::filesystem::path> cacheFile, spirvDir;
+    if (options.persistentCaches)
+        if (auto root = gpu::cacheRoot()) {
+            cacheFile = gpu::PipelineCache::fileFor(*root, context_->properties());
+            spirvDir = *root / "spirv";
+        }
     pipelineCache_ = std::make_unique<gpu::PipelineCache>(*context_, cacheFile);
-    compiler_ = std::make_unique<gpu::ShaderCompiler>(shaderDir);
+    compiler_ = std::make_unique<gpu::ShaderCompiler>(shaderDir, spirvDir);
     renderer_ = std::make_unique<Renderer>(*context_, *compiler_, pipelineCache_->get());
 }
 

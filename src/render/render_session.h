@@ -29,7 +29,7 @@ struct SessionOptions {
     std::optional<std::filesystem::path> shaderDir;   // --shader-dir
     std::vector<const char*> instanceExtensions;       // a window's surface extensions
     bool presentation = false;                        // the viewer: VK_KHR_swapchain
-    bool persistentPipelineCache = true;              // false: --no-cache
+    bool persistentCaches = true; // the pipeline cache and compiled SPIR-V on disk; false: --no-cache
 };
 
 class RenderSession {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/timings.h"
 #include "core/spaces.h"
 #include "gpu/check.h"
 #include "render/uniform_abi.h"
@@ -136,6 +137,7 @@ void Renderer::prepare(const Scene& scene, const DrawSettings& settings, VkForma
     }
     // Pipelines first: a shader that does not compile fails the request before anything is uploaded.
     for (const SceneObject& object : scene.objects) pipeline(pipelineKey(settings, colorFormat, samples, object));
+    timings::Scope timed("upload");
     gpu::UploadBatch uploads(context_);
     try {
         for (const SceneObject& object : scene.objects) {
@@ -249,6 +251,7 @@ void Renderer::drawFrame(gpu::RenderTarget& target, const Scene& scene, const Dr
     float aspect = float(desc.width) / float(desc.height);
     const float clear[4] = {float(WRINKLE_BACKGROUND_R), float(WRINKLE_BACKGROUND_G), float(WRINKLE_BACKGROUND_B),
                             1.0f};
+    timings::Scope timed("draw");
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         if (timer != nullptr) timer->begin(cmd);
         target.beginRendering(cmd, clear);
@@ -261,11 +264,13 @@ void Renderer::drawFrame(gpu::RenderTarget& target, const Scene& scene, const Dr
 
 Image8 Renderer::render(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings) {
     drawFrame(target, scene, settings);
+    timings::Scope timed("readback");
     return target.readback8();
 }
 
 ImageF Renderer::renderLinear(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings) {
     drawFrame(target, scene, settings);
+    timings::Scope timed("readback");
     return target.readbackFloat();
 }
 

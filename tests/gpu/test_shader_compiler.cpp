@@ -73,3 +73,46 @@ TEST(ShaderCompiler, CachesCompiledModulesPerDefineSet) {
 }
 
 } // namespace wrinkle::test
+
+namespace wrinkle::test {
+
+// Issue 16: compiled SPIR-V on disk. A second process compiles nothing; an edit to an *included* file (or
+// any file of the folder) misses the cache; a corrupt entry is recompiled, not used.
+TEST(ShaderCompiler, SpirvCacheOnDiskHitsAcrossCompilersAndMissesAfterAnyEdit) {
+    auto dir = outputDir("SpirvCache");
+    std::filesystem::copy(sourceDir() / "shaders", dir / "shaders", std::filesystem::copy_options::recursive);
+    auto cache = dir / "spirv";
+    const std::vector<std::string> defines = {"HAS_BASE_TEXTURE"};
+    std::vector<uint32_t> first;
+    {
+        gpu::ShaderCompiler compiler(dir / "shaders", cache);
+        first = compiler.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, defines);
+        EXPECT_EQ(compiler.compilations(), 1);
+    }
+    ASSERT_EQ(filesIn(cache).size(), 1u) << "no module was stored";
+    {
+        gpu::ShaderCompiler compiler(dir / "shaders", cache);
+        EXPECT_EQ(compiler.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, defines), first);
+        EXPECT_EQ(compiler.compilations(), 0) << "a second compiler with the same sources ran glslang";
+        compiler.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, {}); // other defines: another entry
+        EXPECT_EQ(compiler.compilations(), 1);
+    }
+    std::ofstream(dir / "shaders" / "lib" / "brdf.glsl", std::ios::app) << "\n// an edit to an included file\n";
+    {
+        gpu::ShaderCompiler compiler(dir / "shaders", cache);
+        compiler.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, defines);
+        EXPECT_EQ(compiler.compilations(), 1) << "a stale module was used after an included file changed";
+    }
+    for (const auto& name : filesIn(cache)) writeBytes(cache / name, "not SPIR-V at all, twenty-four bytes+");
+    {
+        gpu::ShaderCompiler compiler(dir / "shaders", cache);
+        EXPECT_EQ(compiler.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, defines).at(0), 0x07230203u);
+        EXPECT_EQ(compiler.compilations(), 1) << "a corrupt entry was used";
+    }
+    // Without a cache folder nothing is kept: every compiler compiles.
+    gpu::ShaderCompiler uncached(dir / "shaders");
+    uncached.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, defines);
+    EXPECT_EQ(uncached.compilations(), 1);
+}
+
+} // namespace wrinkle::test
