@@ -26,6 +26,9 @@ find_package(PkgConfig REQUIRED)
 # OIIO's own CMake config on Debian 12 points at a missing /usr/include/opencv4: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(PNG REQUIRED)
+# FFTW3 in single precision for normal2height's integration; its threads library has no .pc of its own.
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
+find_library(FFTW3F_THREADS_LIBRARY fftw3f_threads HINTS ${FFTW3F_LIBRARY_DIRS} REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
 # ---- warnings and sanitizers ------------------------------------------------------------------------
@@ -58,7 +61,8 @@ target_include_directories(wrinkle_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(wrinkle_options INTERFACE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
                                                      GLM_ENABLE_EXPERIMENTAL)
 
-# ---- one library per layer; arrows point one way: app -> viewer -> render -> gpu -> core, io -> core, compare -> io
+# ---- one library per layer; arrows point one way: app -> viewer -> render -> gpu -> core, io -> core, compare -> io,
+# normalmap -> core
 function(wrinkle_layer name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
   list(FILTER sources EXCLUDE REGEX ".*/main\\.cpp$")
@@ -88,7 +92,10 @@ wrinkle_layer(wrinkle_gpu gpu wrinkle_core Vulkan::Vulkan glslang::glslang glsla
 wrinkle_layer(wrinkle_compare compare wrinkle_io)
 wrinkle_layer(wrinkle_render render wrinkle_gpu)
 wrinkle_layer(wrinkle_viewer viewer wrinkle_render wrinkle_io glfw)
-wrinkle_layer(wrinkle_app app wrinkle_viewer wrinkle_render wrinkle_io wrinkle_compare)
+# Normal-map analysis and integration (inspect, normal2height): core's maths plus FFTW, kept out of core,
+# which every layer links and which stays GLM-only.
+wrinkle_layer(wrinkle_normalmap normalmap wrinkle_core ${FFTW3F_THREADS_LIBRARY} PkgConfig::FFTW3F Threads::Threads)
+wrinkle_layer(wrinkle_app app wrinkle_viewer wrinkle_render wrinkle_io wrinkle_compare wrinkle_normalmap)
 
 add_executable(wrinkle src/app/main.cpp)
 target_link_libraries(wrinkle PRIVATE wrinkle_app)

@@ -87,7 +87,7 @@ class RowWindow {
 template <HeightFilter F, typename In>
 std::array<RealFor<In>, 2> gradientScale(const HeightToNormalOptions& options) {
     using Real = RealFor<In>;
-    const double k = double(options.strength) / (normaliser(F) * maxValueOf<In>()) * (options.invert ? -1 : 1);
+    const double k = double(options.strength) / (filterNormaliser(F) * maxValueOf<In>()) * (options.invert ? -1 : 1);
     return {Real(k), Real(options.green == GreenAxis::YUp ? k : -k)};
 }
 
@@ -222,10 +222,10 @@ glm::dvec2 referenceGradient(const ImageF& height, int x, int y, HeightFilter fi
         return double(height.at(wrapIndex(x + dx, height.width, wrap), wrapIndex(y + dy, height.height, wrap),
                                 channel));
     };
-    h2n::Taps t = h2n::tapsOf(filter);
+    const FilterTaps t = filterTaps(filter);
     double gx = t.centre * (h(1, 0) - h(-1, 0)) + t.side * ((h(1, -1) - h(-1, -1)) + (h(1, 1) - h(-1, 1)));
     double gy = t.centre * (h(0, -1) - h(0, 1)) + t.side * ((h(-1, -1) - h(-1, 1)) + (h(1, -1) - h(1, 1)));
-    return glm::dvec2(gx, gy) / h2n::normaliser(filter);
+    return glm::dvec2(gx, gy) / filterNormaliser(filter);
 }
 
 std::uint8_t encodeNormal8(float n) { return h2n::encode8(n); }

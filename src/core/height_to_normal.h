@@ -50,6 +50,25 @@ struct HeightToNormalOptions {
 
 inline constexpr float kMaxStrength = 1.0e6f;
 
+// Filter taps: d/dx = side·(row above) + centre·(this row) + side·(row below), each of h[x+1] − h[x−1];
+// dividing by 2·(2·side + centre) gives a unit ramp slope 1 whatever the filter. Public because the inverse,
+// normalmap/integrate.h, divides by exactly this operator.
+struct FilterTaps {
+    int side;
+    int centre;
+};
+constexpr FilterTaps filterTaps(HeightFilter filter) {
+    switch (filter) {
+    case HeightFilter::Sobel: return {1, 2};
+    case HeightFilter::Scharr: return {3, 10};
+    case HeightFilter::Central: break;
+    }
+    return {0, 1};
+}
+constexpr double filterNormaliser(HeightFilter filter) {
+    return 2.0 * (2.0 * filterTaps(filter).side + filterTaps(filter).centre);
+}
+
 // Whether heightToNormal<In, Out> looks texels up in the table of all 511² gradients: 8-bit heights in and
 // 8-bit texels out under the central filter, with lookup Always, or Auto on at least two texels per entry.
 template <typename In, typename Out>

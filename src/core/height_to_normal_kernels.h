@@ -24,22 +24,6 @@ namespace wrinkle::h2n {
 
 constexpr int kChunk = 512; // pixels per pass: a chunk's temporaries stay in L1
 
-// Filter taps: d/dx = side·(row above) + centre·(this row) + side·(row below), each of h[x+1] − h[x−1];
-// dividing by 2·(2·side + centre) gives a unit ramp slope 1 whatever the filter.
-struct Taps {
-    int side;
-    int centre;
-};
-constexpr Taps tapsOf(HeightFilter filter) {
-    switch (filter) {
-    case HeightFilter::Sobel: return {1, 2};
-    case HeightFilter::Scharr: return {3, 10};
-    case HeightFilter::Central: break;
-    }
-    return {0, 1};
-}
-constexpr double normaliser(HeightFilter filter) { return 2.0 * (2.0 * tapsOf(filter).side + tapsOf(filter).centre); }
-
 // std::round for v >= 0, written without a libm call.
 inline int roundHalfUpNonNegative(float v) {
     int t = int(v);
@@ -71,7 +55,7 @@ struct ChunkScratch {
 template <HeightFilter F, bool Pack8, typename Real>
 void normalsScalar(const Real* a, const Real* c, const Real* b, int begin, int n, Real kx, Real ky,
                    ChunkScratch& s) {
-    constexpr Taps taps = tapsOf(F);
+    constexpr FilterTaps taps = filterTaps(F);
     const Real side = Real(taps.side), centre = Real(taps.centre);
     for (int i = begin; i < n; ++i) {
         Real dx = centre * (c[i + 2] - c[i]);
@@ -105,7 +89,7 @@ inline __m128i encode8Simd(__m128 n) { // encode8, four lanes
 
 template <HeightFilter F, bool Pack8>
 void normalsSimd(const float* a, const float* c, const float* b, int n, float kx, float ky, ChunkScratch& s) {
-    constexpr Taps taps = tapsOf(F);
+    constexpr FilterTaps taps = filterTaps(F);
     const __m128 side = _mm_set1_ps(float(taps.side)), centre = _mm_set1_ps(float(taps.centre));
     const __m128 vkx = _mm_set1_ps(kx), vky = _mm_set1_ps(ky), one = _mm_set1_ps(1.0f);
     const __m128 signBit = _mm_set1_ps(-0.0f);
