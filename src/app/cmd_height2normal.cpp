@@ -12,6 +12,7 @@
 
 #include "app/args.h"
 #include "app/commands.h"
+#include "app/file_args.h"
 #include "core/error.h"
 #include "core/height_to_normal.h"
 #include "io/image_io.h"
@@ -61,22 +62,6 @@ struct Request {
     std::string format; // "png", "tiff", "exr"
 };
 
-std::string outputFormat(const fs::path& output) {
-    std::string ext = output.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    if (ext == ".png") return "png";
-    if (ext == ".tif" || ext == ".tiff") return "tiff";
-    if (ext == ".exr") return "exr";
-    throw UsageError("NORMAL must end in .png, .tif, .tiff or .exr (normal maps are data: JPEG's loss would "
-                     "bend them), got '" + output.string() + "'");
-}
-
-bool samePath(const fs::path& a, const fs::path& b) {
-    std::error_code ec;
-    if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
-    return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
-}
-
 Request parse(const std::vector<std::string>& argv) {
     Args args(argv, {"y-up", "y-down", "invert", "help"}, {"strength", "height-strength", "filter", "wrap", "channel", "bits"});
     if (args.positionals().size() != 2)
@@ -85,7 +70,7 @@ Request parse(const std::vector<std::string>& argv) {
     Request r;
     r.input = args.positionals()[0];
     r.output = args.positionals()[1];
-    r.format = outputFormat(r.output);
+    r.format = dataImageFormat(r.output, "NORMAL");
     if (samePath(r.input, r.output))
         throw UsageError("refusing to overwrite the height map " + r.input.string() + " with its normal map");
     // --height-strength is render's name for the same quantity; --strength the short one.

@@ -9,6 +9,8 @@ namespace wrinkle::app {
 
 int runRender(const std::vector<std::string>& args);
 int runHeight2Normal(const std::vector<std::string>& args);
+int runNormal2Height(const std::vector<std::string>& args);
+int runInspect(const std::vector<std::string>& args); // exit 2 also when MAP cannot be read
 int runTangents(const std::vector<std::string>& args);
 int runCompare(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);

@@ -14,6 +14,8 @@ constexpr const char* kUsage = R"(usage: wrinkle COMMAND [options]   (wrinkle CO
 commands:
   render         render a scene headless to an image (PNG, EXR, TIFF)
   height2normal  convert a height map into a normal map
+  normal2height  integrate a normal map back into a height map (the inverse of height2normal)
+  inspect        a normal map's green convention (OpenGL/DirectX) and encoding faults; --fix converts it
   tangents       write a glTF model back with wrinkle's tangent frames (TANGENT attributes)
   compare        compare two images: metrics, thresholds, diff pictures (exit 1 when over)
   bench          GPU time per frame of each mode, against flat in the same run
@@ -32,6 +34,8 @@ int main(int argc, char** argv) {
     try {
         if (command == "render") return wrinkle::app::runRender(args);
         if (command == "height2normal") return wrinkle::app::runHeight2Normal(args);
+        if (command == "normal2height") return wrinkle::app::runNormal2Height(args);
+        if (command == "inspect") return wrinkle::app::runInspect(args);
         if (command == "tangents") return wrinkle::app::runTangents(args);
         if (command == "compare") return wrinkle::app::runCompare(args);
         if (command == "bench") return wrinkle::app::runBench(args);

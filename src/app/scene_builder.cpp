@@ -3,9 +3,11 @@
 #include "app/scene_builder.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 
 #include "app/gltf_scene.h"
+#include "app/normal_map_inspection.h"
 
 #include "core/error.h"
 #include "core/procedural.h"
@@ -139,8 +141,12 @@ render::MaterialMaps textureFileFlags(const Args& args) {
     if (auto file = args.get("albedo")) maps.baseColor = std::make_shared<Image8>(toRgba8(io::readImage8(*file)));
     if (auto file = args.get("height")) maps.height = std::make_shared<ImageF>(io::readImageFloat(*file));
     if (auto file = args.get("normal")) {
-        Image8 normal = toRgba8(io::readImage8(*file));
-        if (args.getChoice("normal-convention", "gl", {"gl", "dx"}) == "dx")
+        const Image8 stored = io::readImage8(*file);
+        const bool dx = args.getChoice("normal-convention", "gl", {"gl", "dx"}) == "dx";
+        if (auto warning = conventionWarning(stored, *file, dx ? GreenAxis::YDown : GreenAxis::YUp))
+            std::fprintf(stderr, "wrinkle: warning: %s\n", warning->c_str());
+        Image8 normal = toRgba8(stored);
+        if (dx)
             for (std::size_t i = 1; i < normal.pixels.size(); i += 4) normal.pixels[i] = uint8_t(255 - normal.pixels[i]);
         maps.normal = std::make_shared<Image8>(std::move(normal));
     }

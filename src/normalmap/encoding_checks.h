@@ -16,8 +16,8 @@ namespace wrinkle::normalmap {
 
 enum class MapSpace { Tangent, Object };
 
-// A decoded texel within this of unit length counts as "near unit"; a normal map has nearly all its texels
-// there (Chip005's JPEG NormalGL: 99.9 %), random colours about a third, photos far fewer.
+// A decoded texel within this of unit length counts as "near unit". Measured: wrinkle's maps 100 %, ambientCG
+// Chip005's JPEG NormalGL 79 % (JPEG and an unnormalised bake), its colour photo 14 %, its grey roughness 19 %.
 inline constexpr double kNearUnit = 0.1;
 inline constexpr double kMinNearUnitShare = 0.5;
 // An sRGB transfer is blamed when undoing it makes the median length error at least this many times smaller
