@@ -106,7 +106,7 @@ NormalField decodeChecked(const Image<T>& image, const fs::path& path) {
         if (!e.looksLikeNormalMap)
             throw Error("does not look like a normal map: only " + std::to_string(int(std::lround(100 * e.shareNearUnit))) +
                         " % of texels decode to unit vectors (see `wrinkle inspect`)");
-        NormalField field = decodeAsFound(image, e);
+        NormalField field = decodeAsFound(image, e, ZeroCode::AsZero);
         if (field.nonFinite > 0)
             throw Error("texel (" + std::to_string(field.firstNonFiniteX) + ", " + std::to_string(field.firstNonFiniteY) +
                         ") is not finite (" + std::to_string(field.nonFinite) + " such texels): normals must be numbers");

@@ -139,13 +139,14 @@ EncodingReport checkEncoding(const Image8& image) { return check(image); }
 EncodingReport checkEncoding(const Image16& image) { return check(image); }
 EncodingReport checkEncoding(const ImageF& image) { return check(image); }
 
-NormalField decodeAsFound(const Image8& image, const EncodingReport& report) {
-    return decodeNormals(image, report.transfer);
+NormalField decodeAsFound(const Image8& image, const EncodingReport& report, ZeroCode zero) {
+    return decodeNormals(image, report.transfer, zero);
 }
-NormalField decodeAsFound(const Image16& image, const EncodingReport& report) {
-    return decodeNormals(image, report.transfer);
+NormalField decodeAsFound(const Image16& image, const EncodingReport& report, ZeroCode zero) {
+    return decodeNormals(image, report.transfer, zero);
 }
-NormalField decodeAsFound(const ImageF& image, const EncodingReport& report) {
+NormalField decodeAsFound(const ImageF& image, const EncodingReport& report, ZeroCode) { // floats hold 0
+
     return decodeNormals(image, report.transfer, report.layout);
 }
 

@@ -51,8 +51,8 @@ EncodingReport checkEncoding(const Image16& image);
 EncodingReport checkEncoding(const ImageF& image);
 
 // The field decoded the way the report found right (its transfer and float layout).
-NormalField decodeAsFound(const Image8& image, const EncodingReport& report);
-NormalField decodeAsFound(const Image16& image, const EncodingReport& report);
-NormalField decodeAsFound(const ImageF& image, const EncodingReport& report);
+NormalField decodeAsFound(const Image8& image, const EncodingReport& report, ZeroCode zero = ZeroCode::AsShaders);
+NormalField decodeAsFound(const Image16& image, const EncodingReport& report, ZeroCode zero = ZeroCode::AsShaders);
+NormalField decodeAsFound(const ImageF& image, const EncodingReport& report, ZeroCode zero = ZeroCode::AsShaders);
 
 } // namespace wrinkle::normalmap

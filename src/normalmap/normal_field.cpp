@@ -60,10 +60,11 @@ NormalField decodeWith(const Image<T>& image, int bits, Component component) {
 }
 
 template <typename T>
-NormalField decodeIntegers(const Image<T>& image, Transfer transfer) {
+NormalField decodeIntegers(const Image<T>& image, Transfer transfer, ZeroCode zero) {
     constexpr int kMax = std::numeric_limits<T>::max();
     std::vector<float> table(std::size_t(kMax) + 1); // every code decoded once
     for (int c = 0; c <= kMax; ++c) table[std::size_t(c)] = undoTransfer(float(c) / float(kMax), transfer) * 2.0f - 1.0f;
+    if (zero == ZeroCode::AsZero && transfer == Transfer::Linear) table[std::size_t(kMax / 2 + 1)] = 0.0f;
     return decodeWith(image, int(sizeof(T)) * 8, [&](T c) { return table[c]; });
 }
 
@@ -87,8 +88,12 @@ Image<T> encodeWith(const NormalField& field, GreenAxis from, GreenAxis to, Enco
 
 } // namespace
 
-NormalField decodeNormals(const Image8& image, Transfer transfer) { return decodeIntegers(image, transfer); }
-NormalField decodeNormals(const Image16& image, Transfer transfer) { return decodeIntegers(image, transfer); }
+NormalField decodeNormals(const Image8& image, Transfer transfer, ZeroCode zero) {
+    return decodeIntegers(image, transfer, zero);
+}
+NormalField decodeNormals(const Image16& image, Transfer transfer, ZeroCode zero) {
+    return decodeIntegers(image, transfer, zero);
+}
 
 NormalField decodeNormals(const ImageF& image, Transfer transfer, FloatLayout layout) {
     return decodeWith(image, 32, [&](float v) {

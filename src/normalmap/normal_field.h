@@ -20,6 +20,11 @@ enum class Transfer {
     UndoSrgbEncode, // the map was saved as colour: v = srgbEncode(data); decoding applies srgbDecode
     UndoSrgbDecode, // the map was read as colour and re-saved: v = srgbDecode(data); decoding applies srgbEncode
 };
+// The code n = 0 encodes to: an integer map cannot hold 0 exactly, since c = round((n + 1)·127.5) sends it to
+// 128, which the shaders decode as +1/255. Flat texels (most of a hard-surface bake) then decode tilted by
+// 1/255, harmless for shading but a tilt of 0.0039·W texels once integrated. AsZero reads that one code as
+// the 0 it almost always stands for (normal2height); AsShaders decodes as the renderer does.
+enum class ZeroCode { AsShaders, AsZero };
 // Float files hold n itself (wrinkle's EXR, "float32 n") or v in [0, 1] as integer files do.
 enum class FloatLayout { Signed, Unorm };
 
@@ -37,8 +42,10 @@ struct NormalField {
 
 // Channels 0..2 are x, y, z; a two-channel map (BC5-style) gets z = sqrt(1 − x² − y²). Throws wrinkle::Error
 // for fewer than two channels, an empty image, or a pixel buffer that does not match the shape.
-NormalField decodeNormals(const Image8& image, Transfer transfer = Transfer::Linear);
-NormalField decodeNormals(const Image16& image, Transfer transfer = Transfer::Linear);
+NormalField decodeNormals(const Image8& image, Transfer transfer = Transfer::Linear,
+                          ZeroCode zero = ZeroCode::AsShaders);
+NormalField decodeNormals(const Image16& image, Transfer transfer = Transfer::Linear,
+                          ZeroCode zero = ZeroCode::AsShaders);
 NormalField decodeNormals(const ImageF& image, Transfer transfer = Transfer::Linear,
                           FloatLayout layout = FloatLayout::Signed);
 
