@@ -22,15 +22,17 @@ AxisSeam seamOf(int along, int across, At at) {
             const glm::vec3 d = unit(at(i + 1, j)) - unit(at(i, j));
             neighbour += double(glm::dot(d, d));
         }
-        for (int i = 0; i < along; ++i) {
-            const glm::vec3 d = unit(at((i + along / 2) % along, j)) - unit(at(i, j));
-            unrelated += double(glm::dot(d, d));
-        }
+        // Three offsets, not one: a pattern whose period divides the offset would look continuous there.
+        for (int offset : {along / 4, along / 3, along / 2})
+            for (int i = 0; i < along; ++i) {
+                const glm::vec3 d = unit(at((i + offset) % along, j)) - unit(at(i, j));
+                unrelated += double(glm::dot(d, d));
+            }
         const glm::vec3 d = unit(at(0, j)) - unit(at(along - 1, j));
         seam += double(glm::dot(d, d));
     }
     neighbour /= double(along - 1) * double(across);
-    unrelated /= double(along) * double(across);
+    unrelated /= 3.0 * double(along) * double(across);
     seam /= double(across);
     if (neighbour <= 0.0) { // a constant map: every seam is continuous, nothing is unrelated
         s.continuous = seam <= 0.0 ? std::optional<bool>(true) : std::nullopt;
