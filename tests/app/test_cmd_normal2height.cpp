@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -47,7 +48,7 @@ TEST(Normal2HeightCli, RoundTripsThroughFilesAndPrintsTheStrengthThatRebuildsThe
     CliRun back = n2h(q(dir / "n.png") + " " + q(dir / "h2.png"));
     ASSERT_EQ(back.code, 0) << back.output;
     const double strength = printedStrength(back.output);
-    EXPECT_NEAR(strength, 12.0 * 0.9, 12.0 * 0.1) << back.output; // the span of the heights above, ~0.9 of [0, 1]
+    EXPECT_NEAR(strength, 10.13, 0.05) << back.output; // measured 10.126; by hand: 12 x their span 0.8437 = 10.124
     EXPECT_EQ(io::readImageInfo(dir / "h2.png").bitsPerSample, 16);
     EXPECT_EQ(io::readImageInfo(dir / "h2.png").find("wrinkle:convention"), "y-up");
     ASSERT_EQ(test::runWrinkle("height2normal " + q(dir / "h2.png") + " " + q(dir / "n2.png") + " --strength " +
@@ -59,7 +60,9 @@ TEST(Normal2HeightCli, RoundTripsThroughFilesAndPrintsTheStrengthThatRebuildsThe
         const int d = std::abs(int(a.pixels[i]) - int(b.pixels[i]));
         sum += d, worst = std::max(worst, d);
     }
-    EXPECT_LT(sum / double(a.pixels.size()), 0.1); // measured 0.03 codes: rounding, twice
+    std::printf("normal2height file round trip: mean %.4f codes, worst %d; strength %.4f\n", sum / double(a.pixels.size()),
+                worst, strength);
+    EXPECT_LT(sum / double(a.pixels.size()), 0.05); // measured 0.018 codes: rounding, twice
     EXPECT_LE(worst, 1);
     // Twin: the same map read as DirectX integrates to other heights, and says so.
     CliRun wrong = n2h(q(dir / "n.png") + " " + q(dir / "hdx.png") + " --y-down");
@@ -95,7 +98,8 @@ TEST(Normal2HeightCli, TexelUnitsFloatOutputAndStrengthLimits) {
         const double d = texels.pixels[i] - 12.0 * h.pixels[i] / 65535.0 - meanDiff;
         rms += d * d;
     }
-    EXPECT_LT(std::sqrt(rms / double(h.pixels.size())), 1e-3); // measured 2e-5
+    std::printf("normal2height float round trip: RMS %.2e texels\n", std::sqrt(rms / double(h.pixels.size())));
+    EXPECT_LT(std::sqrt(rms / double(h.pixels.size())), 3e-6); // measured 1.0e-6 (float EXR heights, float FFTs)
     CliRun tooSmall = n2h(q(dir / "n.exr") + " " + q(dir / "s.png") + " --strength 2");
     EXPECT_EQ(tooSmall.code, 1);
     EXPECT_NE(tooSmall.output.find("more than --strength 2"), std::string::npos) << tooSmall.output;

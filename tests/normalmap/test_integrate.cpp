@@ -100,24 +100,31 @@ ImageF roundTrip(const ImageF& heights, BorderWrap wrap, SlopeModel model = Slop
 }
 
 TEST(Integrate, FloatMapsComeBackExactlyUnderEachFilterAndWrap) {
+    // Float FFTs of heights ten texels tall: central and scharr measured 0.6-1.0e-6; sobel 1.5-2.1e-5, its
+    // symbol vanishing along the whole Nyquist lines, where float rounding is amplified.
+    constexpr double kFloatBound = 2e-6, kSobelBound = 3e-5;
     const ImageF h = sines(96);
     for (BorderWrap wrap : {BorderWrap::Repeat, BorderWrap::Clamp})
         for (auto [filter, model] : {std::pair{HeightFilter::Central, SlopeModel::Central},
                                      std::pair{HeightFilter::Sobel, SlopeModel::Sobel},
                                      std::pair{HeightFilter::Scharr, SlopeModel::Scharr}}) {
             const double error = rmsError(roundTrip<float>(h, wrap, model, filter), h);
-            // measured 1e-5 (float FFTs) for central and scharr; sobel's null line ωx = π loses nothing here
-            EXPECT_LT(error, 1e-4) << toString(wrap) << " " << toString(model);
+            std::printf("float round trip %s %s: RMS %.2e texels\n", toString(wrap).c_str(), toString(model).c_str(), error);
+            EXPECT_LT(error, model == SlopeModel::Sobel ? kSobelBound : kFloatBound) << toString(wrap) << " " << toString(model);
         }
     // Must-fail twins: the wrong operator, the wrong wrap (the borders of a clamped map read as tiling).
     const ImageF bump = bumps(96);
-    EXPECT_GT(rmsError(roundTrip<float>(h, BorderWrap::Repeat, SlopeModel::Exact), h), 0.05); // measured 0.11
+    const double exactModel = rmsError(roundTrip<float>(h, BorderWrap::Repeat, SlopeModel::Exact), h);
     const ImageF ramp = surface(64, 48, [](double x, double y) { return 0.3 * x - 0.1 * y; });
     const ImageF clamped = heightToNormal<float>(ramp, bake(BorderWrap::Clamp));
     IntegrateOptions asTiling;
-    EXPECT_GT(rmsError(integrateSlopes(slopesOf(decodeNormals(clamped), GreenAxis::YUp), asTiling), ramp), 3.0);
-    EXPECT_LT(rmsError(roundTrip<float>(ramp, BorderWrap::Clamp), ramp), 1e-4);
-    EXPECT_LT(rmsError(roundTrip<float>(bump, BorderWrap::Clamp), bump), 1e-4);
+    const double tiling = rmsError(integrateSlopes(slopesOf(decodeNormals(clamped), GreenAxis::YUp), asTiling), ramp);
+    std::printf("twins: sines read as exact derivatives %.3f texels; a clamped ramp read as tiling %.3f texels\n",
+                exactModel, tiling);
+    EXPECT_GT(exactModel, 0.04); // measured 0.051: sin ω is not ω
+    EXPECT_GT(tiling, 4.0);      // measured 5.6: the ramp's wrap seam
+    EXPECT_LT(rmsError(roundTrip<float>(ramp, BorderWrap::Clamp), ramp), kFloatBound);
+    EXPECT_LT(rmsError(roundTrip<float>(bump, BorderWrap::Clamp), bump), kFloatBound);
 }
 
 TEST(Integrate, NoiseGainMatchesAMonteCarloOfWhiteSlopeNoise) {
