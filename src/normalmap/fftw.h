@@ -32,9 +32,9 @@ class Plan {
     fftwf_plan plan_ = nullptr;
 };
 
-// 2-D transforms of a rows × columns array (row-major), in place, planned with FFTW_ESTIMATE (planning by
-// measurement costs seconds per new size, more than the transforms it would speed up), on `threads` threads
-// (0: one per hardware thread).
+// 2-D transforms of a rows × columns array (row-major), in place, planned with FFTW_ESTIMATE, on `threads`
+// threads (0: one per hardware thread). Measured at 4096² on 2 cores: FFTW_MEASURE planned the three plans
+// integrate.cpp needs in 28 s to run them 1.2-1.6x faster (r2c 132 -> 83 ms, DCT-II 281 -> 236 ms).
 // Real → half-complex spectrum; rows of the buffer are padded to 2·(columns / 2 + 1) floats.
 Plan realToComplex(float* data, int rows, int columns, int threads);
 Plan complexToReal(float* data, int rows, int columns, int threads);

@@ -29,13 +29,7 @@ HeightToNormalOptions withOptions(float strength, HeightFilter filter = HeightFi
     return o;
 }
 
-template <typename F>
-ImageF fieldOf(int w, int h, F f) {
-    ImageF image(w, h, 1);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) image.at(x, y) = float(f(double(x), double(y)));
-    return image;
-}
+using test::fieldOf;
 
 Image8 randomHeights(int w, int h, unsigned seed) {
     std::mt19937 rng(seed);

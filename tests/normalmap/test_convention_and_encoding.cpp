@@ -15,6 +15,7 @@
 #include "normalmap/convention.h"
 #include "normalmap/encoding_checks.h"
 #include "normalmap/tiling.h"
+#include "support/normal_map_math.h"
 #include "support/test_env.h"
 
 namespace wrinkle::normalmap {
@@ -36,10 +37,7 @@ Image8 throughSrgb(Image8 map, bool encode) {
 
 template <typename F>
 ImageF surface(int n, F height) {
-    ImageF out(n, n, 1);
-    for (int y = 0; y < n; ++y)
-        for (int x = 0; x < n; ++x) out.at(x, y) = float(height(double(x), double(y)));
-    return out;
+    return test::fieldOf(n, n, height);
 }
 
 Image8 bake(const ImageF& heights, GreenAxis green, BorderWrap wrap = BorderWrap::Repeat) {

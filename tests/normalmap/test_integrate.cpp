@@ -14,6 +14,7 @@
 #include "io/image_io.h"
 #include "normalmap/integrate.h"
 #include "normalmap/normal_field.h"
+#include "support/normal_map_math.h"
 #include "support/test_env.h"
 
 namespace wrinkle::normalmap {
@@ -21,24 +22,18 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-template <typename F>
-ImageF surface(int w, int h, F height) {
-    ImageF out(w, h, 1);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) out.at(x, y) = float(height(double(x), double(y)));
-    return out;
-}
+using test::fieldOf;
 
 // Sines of whole periods (they tile) with a mixed term, amplitudes in texels.
 ImageF sines(int n) {
-    return surface(n, n, [n](double x, double y) {
+    return fieldOf(n, n, [n](double x, double y) {
         const double u = 2 * kPi * x / n, v = 2 * kPi * y / n;
         return 6.0 * std::sin(3 * u) * std::cos(2 * v) + 4.0 * std::sin(u + 5 * v);
     });
 }
 // Gaussian bumps, σ 6-10 texels, 12 texels tall; flat at the edges, so they tile too.
 ImageF bumps(int n) {
-    return surface(n, n, [n](double x, double y) {
+    return fieldOf(n, n, [n](double x, double y) {
         double h = 0.0;
         const double centres[4][3] = {{0.3, 0.3, 6}, {0.7, 0.35, 8}, {0.4, 0.72, 10}, {0.75, 0.75, 7}};
         for (const auto& c : centres) {
@@ -115,7 +110,7 @@ TEST(Integrate, FloatMapsComeBackExactlyUnderEachFilterAndWrap) {
     // Must-fail twins: the wrong operator, the wrong wrap (the borders of a clamped map read as tiling).
     const ImageF bump = bumps(96);
     const double exactModel = rmsError(roundTrip<float>(h, BorderWrap::Repeat, SlopeModel::Exact), h);
-    const ImageF ramp = surface(64, 48, [](double x, double y) { return 0.3 * x - 0.1 * y; });
+    const ImageF ramp = fieldOf(64, 48, [](double x, double y) { return 0.3 * x - 0.1 * y; });
     const ImageF clamped = heightToNormal<float>(ramp, bake(BorderWrap::Clamp));
     IntegrateOptions asTiling;
     const double tiling = rmsError(integrateSlopes(slopesOf(decodeNormals(clamped), GreenAxis::YUp), asTiling), ramp);
@@ -193,7 +188,7 @@ TEST(Integrate, AClampedRampComesBackUpToTheTiltItsOneCodeCarries) {
     // (−0.2392, 0.0039, 0.9686): δp = 0.24696 − 0.25; δq = 0.00405 as the shaders decode code 128, 0 as
     // normal2height reads it (ZeroCode::AsZero).
     const int w = 200, h = 120;
-    const ImageF ramp = surface(w, h, [](double x, double) { return 0.25 * x; });
+    const ImageF ramp = fieldOf(w, h, [](double x, double) { return 0.25 * x; });
     const double dp = 0.2392157 / 0.9686275 - 0.25, dq = 0.0039216 / 0.9686275;
     const double tiltX = dp * dp * (w * w - 1) / 12.0, tiltY = dq * dq * (h * h - 1) / 12.0;
     const double asZero = rmsError(roundTrip<std::uint8_t>(ramp, BorderWrap::Clamp), ramp);

@@ -19,6 +19,15 @@ inline double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
     return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
+// A one-channel float image sampled from f(x, y) at texel indices: heights for the converters' tests.
+template <typename F>
+ImageF fieldOf(int w, int h, F f) {
+    ImageF image(w, h, 1);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) image.at(x, y) = float(f(double(x), double(y)));
+    return image;
+}
+
 // Texel (x, y) of a normal map decoded the way the renderer decodes it (float maps hold n itself).
 template <typename T>
 glm::dvec3 decodeTexel(const Image<T>& map, int x, int y) {
