@@ -95,7 +95,10 @@ const std::vector<uint32_t>& ShaderCompiler::compile(const std::string& file, Vk
     if (auto it = cache_.find(key); it != cache_.end()) return it->second;
     std::string diskKey;
     if (disk_.enabled()) {
-        if (folderDigest_.empty()) folderDigest_ = shaderFolderDigest(shaderDir_);
+        if (std::string stamp = shaderFolderStamp(shaderDir_); stamp != folderStamp_ || folderDigest_.empty()) {
+            folderStamp_ = std::move(stamp);
+            folderDigest_ = shaderFolderDigest(shaderDir_);
+        }
         Digest digest;
         for (const std::string& part : {std::string(glslang::GetGlslVersionString()),
                                         std::to_string(GLSLANG_VERSION_MAJOR) + "." + std::to_string(GLSLANG_VERSION_MINOR) +
@@ -136,7 +139,8 @@ const std::vector<uint32_t>& ShaderCompiler::compile(const std::string& file, Vk
     glslang::SpvOptions options;
     options.validate = false;
     glslang::GlslangToSpv(*program.getIntermediate(lang), spirv, &options);
-    if (!diskKey.empty()) disk_.store(diskKey, spirv);
+    // Stored only if no file changed while glslang read them: the key must describe what was compiled.
+    if (!diskKey.empty() && shaderFolderStamp(shaderDir_) == folderStamp_) disk_.store(diskKey, spirv);
     return cache_.emplace(key, std::move(spirv)).first->second;
 }
 

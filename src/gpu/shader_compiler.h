@@ -31,10 +31,7 @@ class ShaderCompiler {
     const std::vector<uint32_t>& compile(const std::string& file, VkShaderStageFlagBits stage,
                                          const std::vector<std::string>& defines);
     // Forgets what was compiled in this process (hot reload); the disk cache's keys follow the new sources.
-    void clearCache() {
-        cache_.clear();
-        folderDigest_.clear();
-    }
+    void clearCache() { cache_.clear(); }
     int compilations() const { return compilations_; } // glslang runs, not counting disk-cache hits
     const std::filesystem::path& shaderDir() const { return shaderDir_; }
     std::size_t cacheSize() const { return cache_.size(); }
@@ -43,7 +40,9 @@ class ShaderCompiler {
     std::filesystem::path shaderDir_;
     std::map<std::string, std::vector<uint32_t>> cache_;
     SpirvCache disk_;
-    std::string folderDigest_; // of the shader folder, taken at the first compile after clearCache()
+    // The shader folder's digest, taken again whenever its stamp (names, sizes, times) changed: an edit made
+    // while the process runs (the viewer's hot reload) never files new SPIR-V under the old sources' key.
+    std::string folderStamp_, folderDigest_;
     int compilations_ = 0;
 };
 

@@ -36,13 +36,32 @@ std::string Digest::hex() const {
     return out;
 }
 
-std::string shaderFolderDigest(const std::filesystem::path& dir) {
+namespace {
+std::vector<std::filesystem::path> filesBelow(const std::filesystem::path& dir) {
     std::vector<std::filesystem::path> files;
     std::error_code error;
     for (auto it = std::filesystem::recursive_directory_iterator(dir, error);
          !error && it != std::filesystem::recursive_directory_iterator(); it.increment(error))
         if (it->is_regular_file(error)) files.push_back(it->path());
     std::sort(files.begin(), files.end());
+    return files;
+}
+} // namespace
+
+std::string shaderFolderStamp(const std::filesystem::path& dir) {
+    std::string stamp;
+    std::error_code error;
+    for (const auto& file : filesBelow(dir)) {
+        auto size = std::filesystem::file_size(file, error);
+        auto time = std::filesystem::last_write_time(file, error).time_since_epoch().count();
+        stamp += file.generic_string() + "|" + std::to_string(size) + "|" + std::to_string(time) + "\n";
+    }
+    return stamp;
+}
+
+std::string shaderFolderDigest(const std::filesystem::path& dir) {
+    std::error_code error;
+    std::vector<std::filesystem::path> files = filesBelow(dir);
     Digest digest;
     for (const auto& file : files) {
         digest.add(std::filesystem::relative(file, dir, error).generic_string());

@@ -24,6 +24,9 @@ class Digest {
 
 // Every regular file below `dir`, sorted, name and bytes: what the compile of any shader there can read.
 std::string shaderFolderDigest(const std::filesystem::path& dir);
+// Names, sizes and modification times of the same files: cheap to take before every compile, and it changes
+// whenever an edit could have changed the digest (which is then taken again).
+std::string shaderFolderStamp(const std::filesystem::path& dir);
 
 class SpirvCache {
   public:

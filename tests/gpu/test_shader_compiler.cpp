@@ -113,6 +113,24 @@ TEST(ShaderCompiler, SpirvCacheOnDiskHitsAcrossCompilersAndMissesAfterAnyEdit) {
     gpu::ShaderCompiler uncached(dir / "shaders");
     uncached.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, defines);
     EXPECT_EQ(uncached.compilations(), 1);
+    // One compiler living through edits (the viewer before its hot reload fires): broken, then fixed. The
+    // fixed module must be filed under the fixed sources, or the next process with the broken file would
+    // load it and "compile" a shader that does not (seen in the viewer tests before the stamp check).
+    auto frag = dir / "shaders" / "fragment.frag";
+    const std::string good = readBytes(frag);
+    {
+        gpu::ShaderCompiler compiler(dir / "shaders", cache);
+        writeBytes(frag, good + "\nthis line is not GLSL\n");
+        EXPECT_THROW(compiler.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, {"A_NEW_DEFINE"}), Error);
+        writeBytes(frag, good);
+        compiler.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, {"A_NEW_DEFINE"});
+    }
+    writeBytes(frag, good + "\nthis line is not GLSL\n");
+    {
+        gpu::ShaderCompiler compiler(dir / "shaders", cache);
+        EXPECT_THROW(compiler.compile("fragment.frag", VK_SHADER_STAGE_FRAGMENT_BIT, {"A_NEW_DEFINE"}), Error)
+            << "a broken shader met the module compiled from the fixed one";
+    }
 }
 
 } // namespace wrinkle::test
