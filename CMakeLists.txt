@@ -26,6 +26,10 @@ find_package(PkgConfig REQUIRED)
 # OIIO's own CMake config on Debian 12 points at a missing /usr/include/opencv4: use pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(PNG REQUIRED)
+# JPEG through TurboJPEG and PNG's deflate through libdeflate, both linked directly: decoding a model's
+# textures must not wait for the OpenImageIO module (see src/io/image_backend.h).
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
 # ---- warnings and sanitizers ------------------------------------------------------------------------
@@ -72,7 +76,7 @@ function(wrinkle_layer name dir)
 endfunction()
 
 wrinkle_layer(wrinkle_core core glm::glm Threads::Threads)
-wrinkle_layer(wrinkle_io io wrinkle_core PNG::PNG ${CMAKE_DL_LIBS})
+wrinkle_layer(wrinkle_io io wrinkle_core PNG::PNG PkgConfig::TURBOJPEG PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})
 # OpenImageIO lives in a module loaded on first use (src/io/image_backend.h): linking it would cost every
 # process ~0.3 s of relocations across its 261 shared libraries before main().
 file(GLOB oiio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/oiio/*.cpp)

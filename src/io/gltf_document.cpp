@@ -5,7 +5,6 @@
 #include "io/gltf_document.h"
 
 #include <cstring>
-#include <fstream>
 #include <memory>
 #include <set>
 #include <system_error>
@@ -13,7 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "io/image_backend.h"
+#include "io/file_bytes.h"
+#include "io/jpeg_codec.h"
 #include "io/png_codec.h"
 
 namespace wrinkle::io::gltf {
@@ -29,32 +29,6 @@ std::string oneLine(std::string text) {
         if (c == '\n' || c == '\r') c = ' ';
     while (!text.empty() && (text.back() == ' ' || text.back() == '.')) text.pop_back();
     return text;
-}
-
-// Regular files only (no /dev/zero, no fifo that never ends), at most `limit` bytes.
-bool readBoundedFile(const fs::path& path, std::uintmax_t limit, std::vector<unsigned char>& out,
-                     std::string& error) {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) {
-        error = fs::exists(path, ec) ? "not a regular file" : "no such file";
-        return false;
-    }
-    std::uintmax_t size = fs::file_size(path, ec);
-    if (ec) {
-        error = ec.message();
-        return false;
-    }
-    if (size > limit) {
-        error = std::to_string(size) + " bytes, more than the " + std::to_string(limit) + " wrinkle reads";
-        return false;
-    }
-    std::ifstream in(path, std::ios::binary);
-    out.resize(std::size_t(size));
-    if (!in || (size > 0 && !in.read(reinterpret_cast<char*>(out.data()), std::streamsize(size)))) {
-        error = "cannot read it";
-        return false;
-    }
-    return true;
 }
 
 // tinygltf's file-system callbacks. tinygltf looks a relative uri up in the file's folder and then in
@@ -226,21 +200,17 @@ Image8 decodeImage(const Source& source, const tinygltf::Model& model, int image
     if (bytes.empty()) source.fail(what + ": no data (file missing or unreadable)");
     // glTF core allows PNG and JPEG; telling them apart by content also catches a wrong mimeType.
     const bool png = png::hasPngSignature(bytes.data(), bytes.size());
-    if (!png && !png::hasJpegSignature(bytes.data(), bytes.size())) source.fail(what + ": neither PNG nor JPEG data");
+    if (!png && !jpeg::hasSignature(bytes.data(), bytes.size())) source.fail(what + ": neither PNG nor JPEG data");
 
     const ImageLimits& limits = source.limits.image;
     Image8 decoded;
+    std::string error;
     if (png) {
         png::Decoded d;
-        std::string error;
         if (!png::decode(bytes.data(), bytes.size(), limits, d, error)) source.fail(what + ": " + error);
-        decoded = png::toImage<std::uint8_t>(d);
-    } else {
-        try {
-            decoded = imageBackend().decode8(bytes.data(), bytes.size(), "jpg", limits);
-        } catch (const Error& e) {
-            source.fail(what + ": " + e.what());
-        }
+        decoded = png::toImage<std::uint8_t>(std::move(d));
+    } else if (!jpeg::decode(bytes.data(), bytes.size(), limits, decoded, error)) {
+        source.fail(what + ": " + error);
     }
     if (decoded.channels > 4) source.fail(what + ": " + std::to_string(decoded.channels) + " channels; 1-4 are read");
     if (decoded.channels == 4) return decoded;

@@ -14,6 +14,7 @@
 #include "io/atomic_file.h"
 #include "io/gltf_convert.h"
 #include "io/gltf_document.h"
+#include "io/jpeg_codec.h"
 #include "io/png_codec.h"
 
 namespace wrinkle::io {
@@ -115,7 +116,7 @@ void embedImages(tinygltf::Model& model, BufferAppender& appender, std::vector<s
         if (image.bufferView >= 0 || image.uri.empty()) continue;
         const std::vector<unsigned char>& bytes = image.image;
         const bool png = png::hasPngSignature(bytes.data(), bytes.size());
-        const bool jpeg = png::hasJpegSignature(bytes.data(), bytes.size());
+        const bool jpeg = jpeg::hasSignature(bytes.data(), bytes.size());
         if (!png && !jpeg) {
             warnings.push_back("image " + std::to_string(i) + " (" + image.uri.substr(0, 64) +
                                ") is neither PNG nor JPEG data: its uri is kept as it is");

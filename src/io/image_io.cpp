@@ -1,17 +1,19 @@
-// Image files (see image_io.h): PNG through libpng (png_codec.h), every other format through the
-// OpenImageIO module (image_backend.h). Every failure is one wrinkle::Error line that starts with the
+// Image files (see image_io.h): PNG through png_codec.h, JPEG through jpeg_codec.h, every other format
+// through the OpenImageIO module (image_backend.h); the reader is chosen by the file's content. Every failure is one wrinkle::Error line that starts with the
 // file's path; sizes are checked from the header before a pixel buffer is allocated; writes go to a
 // temporary file in the same folder and are renamed into place only once complete.
 #include "io/image_io.h"
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <system_error>
-
-
+#include <type_traits>
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/file_bytes.h"
 #include "io/image_backend.h"
+#include "io/jpeg_codec.h"
 #include "io/png_codec.h"
 
 namespace wrinkle::io {
@@ -23,12 +25,21 @@ namespace fs = std::filesystem;
 
 std::string sizeText(long long w, long long h) { return std::to_string(w) + "x" + std::to_string(h); }
 
-// The checks every reader makes before it opens anything; true when the file is a PNG (by content).
-bool checkReadable(const fs::path& path) {
+enum class Format { Png, Jpeg, Other };
+
+// The checks every reader makes before it opens anything, and the format by the file's first bytes.
+Format checkReadable(const fs::path& path) {
     std::error_code ec;
     if (!fs::exists(path, ec)) fail(path, "no such file");
     if (fs::is_directory(path, ec)) fail(path, "is a directory, not an image");
-    return png::isPngFile(path);
+    unsigned char signature[8] = {0};
+    std::size_t got = 0;
+    if (std::FILE* file = std::fopen(path.c_str(), "rb")) {
+        got = std::fread(signature, 1, sizeof signature, file);
+        std::fclose(file);
+    }
+    if (png::hasPngSignature(signature, got)) return Format::Png;
+    return jpeg::hasSignature(signature, got) ? Format::Jpeg : Format::Other;
 }
 
 png::Decoded decodePng(const fs::path& path, const ImageLimits& limits) {
@@ -39,6 +50,43 @@ png::Decoded decodePng(const fs::path& path, const ImageLimits& limits) {
         fail(path, "image has " + std::to_string(decoded.channels) + " channels; 1 to " +
                        std::to_string(limits.maxChannels) + " are read");
     return decoded;
+}
+
+std::vector<unsigned char> fileBytes(const fs::path& path, const ImageLimits& limits) {
+    std::vector<unsigned char> bytes;
+    std::string error;
+    if (!readBoundedFile(path, limits.maxFileBytes, bytes, error)) fail(path, error);
+    return bytes;
+}
+
+Image8 decodeJpeg(const fs::path& path, const ImageLimits& limits) {
+    const std::vector<unsigned char> bytes = fileBytes(path, limits);
+    Image8 image;
+    std::string error;
+    if (!jpeg::decode(bytes.data(), bytes.size(), limits, image, error)) fail(path, error);
+    return image;
+}
+
+// 8-bit samples as T, as png::toImage converts them (and OpenImageIO did): v / 255 as float, v * 257 as 16 bits.
+template <typename T>
+Image<T> widen(Image8&& image) {
+    if constexpr (std::is_same_v<T, std::uint8_t>) {
+        return std::move(image);
+    } else {
+        Image<T> out(image.width, image.height, image.channels);
+        for (std::size_t i = 0; i < image.pixels.size(); ++i)
+            out.pixels[i] = std::is_same_v<T, float> ? T(float(image.pixels[i]) / 255.0f) : T(image.pixels[i] * 257);
+        return out;
+    }
+}
+
+template <typename T, typename ReadOther>
+Image<T> readAs(const fs::path& path, const ImageLimits& limits, ReadOther readOther) {
+    switch (checkReadable(path)) {
+    case Format::Png: return png::toImage<T>(decodePng(path, limits));
+    case Format::Jpeg: return widen<T>(decodeJpeg(path, limits));
+    default: return readOther();
+    }
 }
 
 bool isPngName(const fs::path& path) {
@@ -93,11 +141,22 @@ std::string ImageInfo::find(const std::string& key) const {
 }
 
 ImageInfo readImageInfo(const fs::path& path, const ImageLimits& limits) {
-    if (!checkReadable(path)) return imageBackend().readInfo(path, limits);
-    png::Decoded header;
-    std::string error;
-    if (!png::readHeader(path, limits, header, error)) fail(path, error);
+    const Format format = checkReadable(path);
+    if (format == Format::Other) return imageBackend().readInfo(path, limits);
     ImageInfo info;
+    std::string error;
+    if (format == Format::Jpeg) {
+        const std::vector<unsigned char> bytes = fileBytes(path, limits);
+        jpeg::Header header;
+        if (!jpeg::readHeader(bytes.data(), bytes.size(), limits, header, error)) fail(path, error);
+        info.width = header.width;
+        info.height = header.height;
+        info.channels = header.channels;
+        info.formatName = "jpeg"; // metadata stays empty: EXIF and comments are not parsed
+        return info;
+    }
+    png::Decoded header;
+    if (!png::readHeader(path, limits, header, error)) fail(path, error);
     info.width = header.width;
     info.height = header.height;
     info.channels = header.channels;
@@ -109,16 +168,13 @@ ImageInfo readImageInfo(const fs::path& path, const ImageLimits& limits) {
 }
 
 ImageF readImageFloat(const fs::path& path, const ImageLimits& limits) {
-    if (checkReadable(path)) return png::toImage<float>(decodePng(path, limits));
-    return imageBackend().readFloat(path, limits);
+    return readAs<float>(path, limits, [&] { return imageBackend().readFloat(path, limits); });
 }
 Image8 readImage8(const fs::path& path, const ImageLimits& limits) {
-    if (checkReadable(path)) return png::toImage<std::uint8_t>(decodePng(path, limits));
-    return imageBackend().read8(path, limits);
+    return readAs<std::uint8_t>(path, limits, [&] { return imageBackend().read8(path, limits); });
 }
 Image16 readImage16(const fs::path& path, const ImageLimits& limits) {
-    if (checkReadable(path)) return png::toImage<std::uint16_t>(decodePng(path, limits));
-    return imageBackend().read16(path, limits);
+    return readAs<std::uint16_t>(path, limits, [&] { return imageBackend().read16(path, limits); });
 }
 
 void writeImage(const fs::path& path, const Image8& image, const WriteOptions& options) {

@@ -1,7 +1,9 @@
-// Image files: PNG through libpng, every other format OpenImageIO knows through its module (loaded only
-// when needed); read any of them, write by extension, atomically.
+// Image files: PNG through libpng/libdeflate, JPEG through TurboJPEG (read only), every other format
+// OpenImageIO knows through its module (loaded only when needed); read any of them, write by extension,
+// atomically.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -16,6 +18,7 @@ struct ImageLimits {
     int maxSide = 16384;
     long long maxPixels = 256LL * 1024 * 1024;
     int maxChannels = 16;
+    std::uintmax_t maxFileBytes = 1ull << 30; // PNG and JPEG files are read whole into memory
 };
 
 // How a file stores its pixels: 8-bit and 16-bit unsigned integers keep their type; everything else
@@ -39,7 +42,8 @@ struct ImageInfo {
 struct WriteOptions {
     // Key/value pairs stored in the file's metadata (e.g. "wrinkle:convention" = "y-up").
     std::vector<std::pair<std::string, std::string>> metadata;
-    int pngCompression = 1; // zlib level; 1 is ~6x faster than OIIO's default on noisy images
+    // libdeflate level for PNG, 0 (stored) to 12; see kDefaultPngLevel in png_encoder.cpp for the measurements.
+    int pngCompression = 1;
     // OIIO "compression" for TIFF and EXR files: "none" is fastest; "zip" is smaller (TIFF, EXR).
     std::string tiffCompression = "zip";
     std::string exrCompression = "none";

@@ -1,5 +1,5 @@
-// PNG decoding through libpng's classic API (libpng 1.6 manual, "Reading PNG files"); the encoder is
-// png_encoder.cpp.
+// PNG through libpng's classic API (libpng 1.6 manual, "Reading PNG files"): headers with their text chunks,
+// and interlaced files. Non-interlaced pixels are read by png_reader.cpp, the encoder is png_encoder.cpp.
 // libpng reports errors by longjmp: every function here that calls into libpng keeps its C++ objects
 // (vectors, strings) in its caller, so a longjmp never skips a destructor.
 #include "io/png_codec.h"
@@ -9,6 +9,8 @@
 #include <cstring>
 
 #include <png.h>
+
+#include "io/file_bytes.h"
 
 namespace wrinkle::io::png {
 
@@ -137,42 +139,25 @@ bool hasPngSignature(const unsigned char* bytes, std::size_t size) {
     return size >= 8 && png_sig_cmp(bytes, 0, 8) == 0;
 }
 
-bool hasJpegSignature(const unsigned char* bytes, std::size_t size) {
-    return size >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
-}
 
-bool isPngFile(const std::filesystem::path& path) {
-    unsigned char signature[8] = {0};
-    FILE* file = std::fopen(path.c_str(), "rb");
-    if (!file) return false;
-    std::size_t got = std::fread(signature, 1, sizeof signature, file);
-    std::fclose(file);
-    return hasPngSignature(signature, got);
-}
-
-namespace {
-bool decodeFile(const std::filesystem::path& path, const ImageLimits& limits, Decoded& out, std::string& error,
-                bool headerOnly) {
+bool readHeader(const std::filesystem::path& path, const ImageLimits& limits, Decoded& out, std::string& error) {
     FILE* file = std::fopen(path.c_str(), "rb");
     if (!file) return error = "cannot open the file", false;
-    DecodeState state{&out, &limits, {}, {}, headerOnly};
+    DecodeState state{&out, &limits, {}, {}, true};
     ErrorSink sink;
     int result = decodeWith(file, nullptr, state, sink);
     std::fclose(file);
     return finish(result, state, sink, error);
 }
-} // namespace
 
 bool decode(const std::filesystem::path& path, const ImageLimits& limits, Decoded& out, std::string& error) {
-    return decodeFile(path, limits, out, error, false);
+    std::vector<unsigned char> bytes;
+    if (!readBoundedFile(path, limits.maxFileBytes, bytes, error)) return false;
+    return decode(bytes.data(), bytes.size(), limits, out, error);
 }
 
-bool readHeader(const std::filesystem::path& path, const ImageLimits& limits, Decoded& out, std::string& error) {
-    return decodeFile(path, limits, out, error, true);
-}
-
-bool decode(const unsigned char* bytes, std::size_t size, const ImageLimits& limits, Decoded& out,
-            std::string& error) {
+bool decodeWithLibpng(const unsigned char* bytes, std::size_t size, const ImageLimits& limits, Decoded& out,
+                      std::string& error) {
     MemoryReader memory{bytes, size, 0};
     DecodeState state{&out, &limits, {}, {}, false};
     ErrorSink sink;

@@ -1,13 +1,17 @@
 // A PNG encoder (PNG spec 2nd ed. §5 datastream, §9 filter type 1 "Sub", §10 zlib) that deflates row
-// bands in parallel: each band is a raw deflate stream ended by a sync flush (the last by a finish), so
-// the concatenation is one valid zlib stream; the Adler-32 of the whole is combined from the bands'.
+// bands in parallel with libdeflate: each band is a run of deflate pieces that ends byte-aligned and not final
+// (deflate_pieces.h; the last band's last piece ends the stream), so the concatenation is one valid zlib
+// stream; the Adler-32 of the whole is combined from the bands'.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <thread>
 
-#include <zlib.h>
+#include <libdeflate.h>
+#include <zlib.h> // adler32_combine only
 
+#include "io/deflate_pieces.h"
 #include "io/png_codec.h"
 
 namespace wrinkle::io::png {
@@ -22,52 +26,48 @@ void chunk(std::vector<unsigned char>& out, const char type[4], const unsigned c
     const std::size_t start = out.size();
     out.insert(out.end(), type, type + 4);
     out.insert(out.end(), data, data + size);
-    put32(out, std::uint32_t(crc32(0, out.data() + start, uInt(size + 4))));
+    put32(out, libdeflate_crc32(0, out.data() + start, size + 4));
 }
 
 struct Band {
     int firstRow = 0, rows = 0;
     bool last = false;
     std::vector<unsigned char> deflated;
-    uLong adler = 1;
-    uLong filteredSize = 0;
+    std::uint32_t adler = 1;
+    std::size_t filteredSize = 0;
     bool ok = false;
 };
 
-// Filters the band's rows (type byte + Sub differences, big-endian samples) and deflates them.
+// Filters the band's rows (type byte + Sub differences, big-endian samples) a few at a time and deflates each
+// group as one piece: whole rows of at most deflate::kCallBytes (one row when a row is longer).
 void encodeBand(Band& band, int width, int channels, int bits, const unsigned char* samples, int level) {
     const std::size_t bytesPerPixel = std::size_t(channels) * std::size_t(bits / 8);
     const std::size_t rowBytes = std::size_t(width) * bytesPerPixel;
-    std::vector<unsigned char> row(rowBytes), filtered(rowBytes + 1);
-    z_stream z{};
-    // Level 1 asks for speed: run-length matching only, twice as fast as level 1's hash chains on noisy
-    // normal maps; any higher level asks for size.
-    if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, level <= 1 ? Z_RLE : Z_DEFAULT_STRATEGY) != Z_OK) return;
-    band.deflated.resize(deflateBound(&z, uLong(band.rows) * uLong(rowBytes + 1)) + 64);
-    z.next_out = band.deflated.data();
-    z.avail_out = uInt(band.deflated.size());
-    bool ok = true;
-    for (int y = band.firstRow; y < band.firstRow + band.rows && ok; ++y) {
-        const unsigned char* source = samples + std::size_t(y) * rowBytes;
-        if (bits == 16) // host order (little-endian) to PNG's big-endian
-            for (std::size_t i = 0; i < rowBytes; i += 2) row[i] = source[i + 1], row[i + 1] = source[i];
-        else std::memcpy(row.data(), source, rowBytes);
-        filtered[0] = 1; // Sub
-        for (std::size_t i = 0; i < rowBytes; ++i)
-            filtered[i + 1] = static_cast<unsigned char>(row[i] - (i >= bytesPerPixel ? row[i - bytesPerPixel] : 0));
-        band.adler = adler32(band.adler, filtered.data(), uInt(filtered.size()));
-        band.filteredSize += uLong(filtered.size());
-        z.next_in = filtered.data();
-        z.avail_in = uInt(filtered.size());
-        const bool end = y + 1 == band.firstRow + band.rows;
-        const int flush = end ? (band.last ? Z_FINISH : Z_SYNC_FLUSH) : Z_NO_FLUSH;
-        int status = deflate(&z, flush);
-        ok = z.avail_in == 0 && (status == Z_OK || status == Z_STREAM_END || status == Z_BUF_ERROR);
-        if (end && band.last) ok = ok && status == Z_STREAM_END;
+    const int rowsPerPiece = int(std::max<std::size_t>(1, deflate::kCallBytes / (rowBytes + 1)));
+    std::vector<unsigned char> row(rowBytes), filtered;
+    std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> compressor(
+        libdeflate_alloc_compressor(level), libdeflate_free_compressor);
+    if (!compressor) return;
+    band.deflated.reserve(std::size_t(band.rows) * (rowBytes + 1) / 2);
+    for (int y0 = band.firstRow; y0 < band.firstRow + band.rows; y0 += rowsPerPiece) {
+        const int y1 = std::min(y0 + rowsPerPiece, band.firstRow + band.rows);
+        filtered.resize(std::size_t(y1 - y0) * (rowBytes + 1));
+        for (int y = y0; y < y1; ++y) {
+            const unsigned char* source = samples + std::size_t(y) * rowBytes;
+            if (bits == 16) // host order (little-endian) to PNG's big-endian
+                for (std::size_t i = 0; i < rowBytes; i += 2) row[i] = source[i + 1], row[i + 1] = source[i];
+            else std::memcpy(row.data(), source, rowBytes);
+            unsigned char* out = filtered.data() + std::size_t(y - y0) * (rowBytes + 1);
+            out[0] = 1; // Sub
+            for (std::size_t i = 0; i < rowBytes; ++i)
+                out[i + 1] = static_cast<unsigned char>(row[i] - (i >= bytesPerPixel ? row[i - bytesPerPixel] : 0));
+        }
+        band.adler = libdeflate_adler32(band.adler, filtered.data(), filtered.size());
+        band.filteredSize += filtered.size();
+        const bool endsStream = band.last && y1 == band.firstRow + band.rows;
+        deflate::appendPiece(compressor.get(), filtered.data(), filtered.size(), endsStream, band.deflated);
     }
-    band.deflated.resize(band.deflated.size() - z.avail_out);
-    deflateEnd(&z);
-    band.ok = ok;
+    band.ok = true;
 }
 
 } // namespace
@@ -76,7 +76,7 @@ bool write(const std::filesystem::path& path, int width, int height, int channel
            int compressionLevel, const std::vector<std::pair<std::string, std::string>>& text, std::string& error) {
     if (channels < 1 || channels > 4 || (bits != 8 && bits != 16))
         return error = "PNG holds 1-4 channels of 8 or 16 bits", false;
-    const int level = std::clamp(compressionLevel, 0, 9);
+    const int level = std::clamp(compressionLevel, 0, 12);
     const int threads = std::clamp(int(std::thread::hardware_concurrency()), 1, std::max(1, height / 64));
     std::vector<Band> bands(static_cast<std::size_t>(threads));
     for (int i = 0; i < threads; ++i) {
