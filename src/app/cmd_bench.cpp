@@ -79,7 +79,7 @@ int runBench(const std::vector<std::string>& argv) {
     glm::ivec2 size = args.getSize("size", {1024, 1024}, 1 << 16);
     int frames = args.getInt("frames", 200, 1, 1000000);
     int warmup = args.getInt("warmup", 10, 0, 100000);
-    render::Scene scene = buildScene(args, true, float(size.x) / float(size.y));
+    render::Scene scene = buildScene(args, SceneReads{}, float(size.x) / float(size.y));
 
     auto session = openRenderSession(args);
     gpu::RenderTarget& target = session->target({uint32_t(size.x), uint32_t(size.y), gpu::ColorEncoding::Srgb8,

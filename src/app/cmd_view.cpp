@@ -62,7 +62,7 @@ int runView(const std::vector<std::string>& rawArgs) {
     switches.insert("animate-light");
     if (!Args(argv, switches, options).has("size")) argv.insert(argv.end(), {"--size", "960x720"});
     Args args(argv, switches, options);
-    RenderRequest request = parseRenderRequest(args);
+    RenderRequest request = parseRenderRequest(args, true);
 
     viewer::ViewerOptions view;
     view.scene = request.scene;
@@ -76,7 +76,7 @@ int runView(const std::vector<std::string>& rawArgs) {
     if (auto path = args.get("screenshot")) view.exitScreenshot = *path;
     view.rebuild = [argv, switches, options](const std::vector<std::pair<std::string, std::string>>& flags) {
         Args changed(withFlags(argv, flags), switches, options);
-        return parseRenderRequest(changed).scene;
+        return parseRenderRequest(changed, true).scene;
     };
 
     viewer::ViewerWindow window(request.size.x, request.size.y, "wrinkle");

@@ -71,8 +71,11 @@ Camera sceneCamera(const Args& args, const io::GltfScene& gltf, float aspect, gl
 
 } // namespace
 
-render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path, bool textured, float aspect) {
+render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path, const SceneReads& reads,
+                             float aspect) {
     io::GltfLoadOptions options;
+    options.decodeNormalTextures = reads.normalMaps;
+    options.decodeMetallicRoughness = reads.metallicRoughness;
     options.regenerateTangents = args.flag("regenerate-tangents");
     options.missingNormals = args.getChoice("missing-normals", "flat", {"flat", "smooth"}) == "smooth"
                                  ? io::MissingNormals::Smooth
@@ -93,7 +96,7 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
     for (const io::GltfDraw& draw : gltf.draws) {
         render::SceneObject object = objectFor(gltf, draw, blinnPhong);
         const io::GltfPrimitive& p = gltf.primitives[std::size_t(draw.primitive)];
-        if (textured && !object.mesh->hasUvs)
+        if (reads.textures && !object.mesh->hasUvs)
             throw Error(path.string() + ": mesh " + std::to_string(p.meshIndex) + " primitive " +
                         std::to_string(p.primitiveIndex) + " has no TEXCOORD_" + std::to_string(p.uvSet) +
                         ", and this mode samples textures through uvs (try --mode fragment)");

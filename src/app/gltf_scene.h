@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "app/args.h"
+#include "app/scene_builder.h"
 #include "render/scene.h"
 
 namespace wrinkle::app {
@@ -12,8 +13,10 @@ namespace wrinkle::app {
 // True when `name` (a --scene value) names a glTF file rather than a procedural scene.
 bool isGltfPath(const std::string& name);
 
-// `textured`: the mode samples textures through uvs, so a primitive without uvs is an error naming it.
-// Prints the loader's warnings to stderr, one line each, prefixed with the file.
-render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path, bool textured, float aspect);
+// `reads.textures`: the mode samples textures through uvs, so a primitive without uvs is an error naming it;
+// the textures no draw reads are not decoded. Prints the loader's warnings to stderr, one line each,
+// prefixed with the file.
+render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path, const SceneReads& reads,
+                             float aspect);
 
 } // namespace wrinkle::app

@@ -42,7 +42,7 @@ std::vector<std::string> expandShortOptions(std::vector<std::string> args) {
     return args;
 }
 
-RenderRequest parseRenderRequest(const Args& args) {
+RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive) {
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
     RenderRequest request;
     request.allModes = args.flag("all-modes");
@@ -59,8 +59,14 @@ RenderRequest parseRenderRequest(const Args& args) {
     int msaa = args.getInt("msaa", 1, 1, 4);
     if (msaa != 1 && msaa != 4) throw UsageError("--msaa must be 1 or 4");
     request.samples = msaa == 4 ? VK_SAMPLE_COUNT_4_BIT : VK_SAMPLE_COUNT_1_BIT;
-    request.scene = buildScene(args, request.allModes || render::findMode(settings.mode).needsUvs,
-                               float(request.size.x) / float(request.size.y));
+    const render::ModeInfo& mode = render::findMode(settings.mode);
+    SceneReads reads; // every texture: the contact sheet draws every mode and BRDF, the viewer may switch
+    reads.textures = request.allModes || mode.needsUvs;
+    if (!request.allModes && !modesChangeLive) {
+        reads.normalMaps = mode.samplesNormalMap;
+        reads.metallicRoughness = mode.lit && settings.brdf == Brdf::CookTorrance;
+    }
+    request.scene = buildScene(args, reads, float(request.size.x) / float(request.size.y));
     if (auto output = args.get("output")) request.output = *output;
     return request;
 }

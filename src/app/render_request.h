@@ -31,8 +31,9 @@ std::set<std::string> renderOptionNames();
 std::set<std::string> renderSwitchNames();
 const char* renderOptionsHelp();
 
-// Throws UsageError for bad flags and wrinkle::Error for unreadable texture files.
-RenderRequest parseRenderRequest(const Args& args);
+// Throws UsageError for bad flags and wrinkle::Error for unreadable texture files. `modesChangeLive` (the
+// viewer): every texture is decoded, since any mode may be drawn; otherwise only what the request's draws read.
+RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive = false);
 
 // "-o FILE" is "--output FILE".
 std::vector<std::string> expandShortOptions(std::vector<std::string> args);

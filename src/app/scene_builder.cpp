@@ -147,9 +147,9 @@ render::MaterialMaps textureFileFlags(const Args& args) {
     return maps;
 }
 
-render::Scene buildScene(const Args& args, bool textured, float aspect) {
+render::Scene buildScene(const Args& args, const SceneReads& reads, float aspect) {
     std::string name = args.get("scene", "sphere");
-    if (isGltfPath(name)) return buildGltfScene(args, name, textured, aspect);
+    if (isGltfPath(name)) return buildGltfScene(args, name, reads, aspect);
     std::vector<std::string> choices = proceduralSceneNames();
     choices.emplace_back("a .gltf or .glb file");
     if (std::find(choices.begin(), choices.end() - 1, name) == choices.end() - 1)
@@ -165,7 +165,7 @@ render::Scene buildScene(const Args& args, bool textured, float aspect) {
     render::SceneObject object;
     object.mesh = proceduralMesh(name, tessellation);
     object.material = materialFlags(args);
-    object.maps = proceduralMaps(args, textured);
+    object.maps = proceduralMaps(args, reads.textures);
     if (object.maps.baseColor) object.material.baseColor = args.getVec3("base-color", {1.0f, 1.0f, 1.0f});
     scene.objects.push_back(std::move(object));
     return scene;

@@ -17,9 +17,17 @@ const char* sceneOptionsHelp();
 
 std::vector<std::string> proceduralSceneNames();
 
-// `textured`: the mode reads textures, so a procedural scene without any gets the default pattern (and a
-// glTF primitive without uvs is an error). `aspect` (width / height) frames a glTF scene's bounds.
-render::Scene buildScene(const Args& args, bool textured, float aspect = 1.0f);
+// What the draws of a scene will read, so that a glTF scene decodes only those textures.
+struct SceneReads {
+    // The mode reads textures, so a procedural scene without any gets the default pattern (and a glTF
+    // primitive without uvs is an error).
+    bool textures = true;
+    bool normalMaps = true;        // some mode drawn samples the normal map
+    bool metallicRoughness = true; // some draw shades with Cook-Torrance (Blinn-Phong reads neither)
+};
+
+// `aspect` (width / height) frames a glTF scene's bounds.
+render::Scene buildScene(const Args& args, const SceneReads& reads, float aspect = 1.0f);
 
 // The pieces buildScene assembles, shared with the glTF scene.
 void applyLightFlags(const Args& args, render::Scene& scene, glm::vec3 defaultLight);

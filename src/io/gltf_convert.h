@@ -2,6 +2,7 @@
 // turning tinygltf's structures into core types with every index and value checked.
 #pragma once
 
+#include <exception>
 #include <map>
 #include <memory>
 #include <string>
@@ -24,16 +25,22 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
 // mirroring transform reverses the winding, which back-face culling must see).
 Mesh reversedWinding(const Mesh& mesh);
 
-// Decodes each image once, on first use, within the total-pixel limit.
+// Decodes each image once, within the total-pixel limit (gltf_images.cpp).
 class ImageCache {
   public:
     ImageCache(const Source& source, const tinygltf::Model& model) : source_(source), model_(model) {}
+    // Decodes these images on every core at once (a model's textures are independent), as far as their
+    // headers' sizes stay within the limit; what each gave (pixels or the error) waits for get().
+    void decodeAhead(const std::vector<int>& images);
+    // The image, decoded now unless decodeAhead did; throws its error, in the order the caller asks.
     std::shared_ptr<const Image8> get(int image);
 
   private:
     const Source& source_;
     const tinygltf::Model& model_;
     std::map<int, std::shared_ptr<const Image8>> images_;
+    std::map<int, std::shared_ptr<const Image8>> ahead_; // decoded by decodeAhead, not yet counted by get()
+    std::map<int, std::exception_ptr> failed_;           // decodeAhead's errors, thrown by get()
     long long pixels_ = 0;
 };
 

@@ -13,8 +13,6 @@
 
 #include "core/error.h"
 #include "io/file_bytes.h"
-#include "io/jpeg_codec.h"
-#include "io/png_codec.h"
 
 namespace wrinkle::io::gltf {
 
@@ -189,40 +187,6 @@ tinygltf::Model readDocument(Source& source, std::vector<std::string>& warnings)
     if (!warn.empty()) warnings.push_back(oneLine(warn));
     checkVersionAndExtensions(source, model);
     return model;
-}
-
-Image8 decodeImage(const Source& source, const tinygltf::Model& model, int imageIndex) {
-    std::string what = "image " + std::to_string(imageIndex);
-    if (imageIndex < 0 || std::size_t(imageIndex) >= model.images.size()) source.fail(what + " does not exist");
-    const tinygltf::Image& image = model.images[std::size_t(imageIndex)];
-    const std::vector<unsigned char>& bytes = image.image;
-    if (!image.uri.empty()) what += " (" + image.uri + ")";
-    if (bytes.empty()) source.fail(what + ": no data (file missing or unreadable)");
-    // glTF core allows PNG and JPEG; telling them apart by content also catches a wrong mimeType.
-    const bool png = png::hasPngSignature(bytes.data(), bytes.size());
-    if (!png && !jpeg::hasSignature(bytes.data(), bytes.size())) source.fail(what + ": neither PNG nor JPEG data");
-
-    const ImageLimits& limits = source.limits.image;
-    Image8 decoded;
-    std::string error;
-    if (png) {
-        png::Decoded d;
-        if (!png::decode(bytes.data(), bytes.size(), limits, d, error)) source.fail(what + ": " + error);
-        decoded = png::toImage<std::uint8_t>(std::move(d));
-    } else if (!jpeg::decode(bytes.data(), bytes.size(), limits, decoded, error)) {
-        source.fail(what + ": " + error);
-    }
-    if (decoded.channels > 4) source.fail(what + ": " + std::to_string(decoded.channels) + " channels; 1-4 are read");
-    if (decoded.channels == 4) return decoded;
-    Image8 rgba(decoded.width, decoded.height, 4, 255);
-    const bool gray = decoded.channels < 3;
-    for (std::size_t p = 0, n = std::size_t(decoded.width) * std::size_t(decoded.height); p < n; ++p) {
-        const std::uint8_t* from = &decoded.pixels[p * std::size_t(decoded.channels)];
-        std::uint8_t* to = &rgba.pixels[p * 4];
-        for (int c = 0; c < 3; ++c) to[c] = from[gray ? 0 : c];
-        if (decoded.channels == 2) to[3] = from[1];
-    }
-    return rgba;
 }
 
 } // namespace wrinkle::io::gltf

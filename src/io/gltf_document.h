@@ -55,8 +55,8 @@ bool replaceUnavailableBuffers(Source& source, Json& root, bool binary, bool has
 // Rewrites every float that holds an integer (1.0) as that integer. Returns whether anything changed.
 bool integralNumbersAsIntegers(Json& value);
 
-// Decodes an image kept encoded by readDocument into RGBA8 (PNG by libpng, JPEG by OpenImageIO, from memory, limits checked
-// from the header before the pixels are allocated).
+// Decodes an image kept encoded by readDocument into RGBA8 (gltf_images.cpp: PNG by png_codec.h, JPEG by
+// jpeg_codec.h, from memory, limits checked from the header before the pixels are allocated).
 Image8 decodeImage(const Source& source, const tinygltf::Model& model, int imageIndex);
 
 // An accessor's elements, checked against its buffer view and buffer, stride removed, sparse values applied.

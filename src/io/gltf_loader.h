@@ -42,6 +42,10 @@ struct GltfLoadOptions {
     MissingNormals missingNormals = MissingNormals::Flat;
     // false: textures are not decoded (GltfTexture::image stays empty); for tools that need geometry only.
     bool decodeTextures = true;
+    // Textures the draws will not read can be left undecoded: normal maps when no mode samples them, and
+    // metallicRoughnessTexture (averaged into GltfMaterial's factors) when nothing shades with Cook-Torrance.
+    bool decodeNormalTextures = true;
+    bool decodeMetallicRoughness = true;
     GltfLimits limits;
 };
 

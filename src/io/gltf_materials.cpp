@@ -1,6 +1,7 @@
 // Materials, textures and samplers (glTF 2.0 §3.9 metallic-roughness materials, §3.8 textures): factors,
 // base colour (sRGB) and normal (data) textures decoded through OpenImageIO, the metallic-roughness
 // texture folded into the factors, samplers reduced to the renderer's repeat / clamp-to-edge choice.
+#include <algorithm>
 #include <cmath>
 
 #include "io/gltf_convert.h"
@@ -10,18 +11,6 @@ namespace wrinkle::io::gltf {
 void requireFinite(const Source& source, const std::vector<double>& values, const std::string& what) {
     for (double v : values)
         if (!std::isfinite(v)) source.fail(what + " holds NaN or infinity");
-}
-
-std::shared_ptr<const Image8> ImageCache::get(int image) {
-    auto it = images_.find(image);
-    if (it != images_.end()) return it->second;
-    auto decoded = std::make_shared<const Image8>(decodeImage(source_, model_, image));
-    pixels_ += (long long)decoded->width * decoded->height;
-    if (pixels_ > source_.limits.maxTotalTexturePixels)
-        source_.fail("the textures drawn hold more than " + std::to_string(source_.limits.maxTotalTexturePixels) +
-                     " pixels together");
-    images_.emplace(image, decoded);
-    return decoded;
 }
 
 namespace {
@@ -83,8 +72,9 @@ float channelMean(const Image8& image, int channel) {
 
 float clamped(double v, float lo, float hi) { return float(std::fmin(std::fmax(v, double(lo)), double(hi))); }
 
-GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model, int index, bool decode,
-                             ImageCache& images, std::vector<std::string>& warnings) {
+GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model, int index,
+                             const GltfLoadOptions& options, ImageCache& images, std::vector<std::string>& warnings) {
+    const bool decode = options.decodeTextures;
     const tinygltf::Material& m = model.materials[std::size_t(index)];
     const std::string what = "material " + std::to_string(index);
     const auto& pbr = m.pbrMetallicRoughness;
@@ -104,9 +94,10 @@ GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model,
                                 pbr.baseColorTexture.extensions, decode, images, what + " baseColorTexture",
                                 warnings);
     out.normal = loadTexture(source, model, m.normalTexture.index, m.normalTexture.texCoord,
-                             m.normalTexture.extensions, decode, images, what + " normalTexture", warnings);
+                             m.normalTexture.extensions, decode && options.decodeNormalTextures, images,
+                             what + " normalTexture", warnings);
     out.normalScale = float(m.normalTexture.scale);
-    if (pbr.metallicRoughnessTexture.index >= 0 && decode) {
+    if (pbr.metallicRoughnessTexture.index >= 0 && decode && options.decodeMetallicRoughness) {
         // The renderer has one metallic and one roughness per object: the texture's means stand in for it.
         TextureRef ref = textureRef(source, model, pbr.metallicRoughnessTexture.index,
                                     what + " metallicRoughnessTexture");
@@ -152,14 +143,36 @@ int materialUvSet(const tinygltf::Model& model, int material, std::vector<std::s
     return set;
 }
 
+std::vector<int> imagesToDecode(const tinygltf::Model& model, const std::vector<bool>& drawn,
+                                const GltfLoadOptions& options) {
+    std::vector<int> images;
+    if (!options.decodeTextures) return images;
+    auto add = [&](int texture) { // unchecked here: convertMaterial reports bad indices in its own order
+        if (texture < 0 || std::size_t(texture) >= model.textures.size()) return;
+        const int image = model.textures[std::size_t(texture)].source;
+        if (image >= 0 && std::size_t(image) < model.images.size() &&
+            std::find(images.begin(), images.end(), image) == images.end())
+            images.push_back(image);
+    };
+    for (std::size_t i = 0; i < model.materials.size() && i < drawn.size(); ++i) {
+        if (!drawn[i]) continue;
+        const tinygltf::Material& m = model.materials[i];
+        add(m.pbrMetallicRoughness.baseColorTexture.index);
+        if (options.decodeNormalTextures) add(m.normalTexture.index);
+        if (options.decodeMetallicRoughness) add(m.pbrMetallicRoughness.metallicRoughnessTexture.index);
+    }
+    return images;
+}
+
 std::vector<GltfMaterial> convertMaterials(const Source& source, const tinygltf::Model& model,
                                            const std::vector<bool>& drawn, const GltfLoadOptions& options,
                                            ImageCache& images, std::vector<std::string>& warnings) {
+    images.decodeAhead(imagesToDecode(model, drawn, options));
     // Only the materials that are drawn are checked and converted: an unused broken one harms nothing.
     std::vector<GltfMaterial> materials(model.materials.size());
     for (std::size_t i = 0; i < model.materials.size(); ++i) {
         if (i < drawn.size() && drawn[i])
-            materials[i] = convertMaterial(source, model, int(i), options.decodeTextures, images, warnings);
+            materials[i] = convertMaterial(source, model, int(i), options, images, warnings);
         else materials[i].name = model.materials[i].name;
     }
     return materials;

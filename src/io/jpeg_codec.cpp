@@ -67,16 +67,22 @@ bool readHeader(const unsigned char* bytes, std::size_t size, const ImageLimits&
     return open(bytes, size, limits, handle, out, error);
 }
 
-bool decode(const unsigned char* bytes, std::size_t size, const ImageLimits& limits, Image8& out, std::string& error) {
+bool decode(const unsigned char* bytes, std::size_t size, const ImageLimits& limits, Image8& out, std::string& error,
+            bool rgba) {
     Decompressor handle;
     Header header;
     if (!open(bytes, size, limits, handle, header, error)) return false;
-    Image8 image(header.width, header.height, header.channels);
+    const int channels = rgba ? 4 : header.channels;
+    if (channels > limits.maxChannels)
+        return error = std::to_string(channels) + " channels asked for; at most " + std::to_string(limits.maxChannels),
+               false;
+    Image8 image(header.width, header.height, channels);
+    const int format = rgba ? TJPF_RGBA : header.channels == 1 ? TJPF_GRAY : TJPF_RGB;
     // Warnings stop the decode: libjpeg would otherwise fill a truncated image with grey and succeed.
     // LIMITSCANS refuses progressive files with absurd scan counts, which take minutes to decode.
     const int flags = TJFLAG_STOPONWARNING | TJFLAG_LIMITSCANS;
     if (tjDecompress2(handle.get(), bytes, static_cast<unsigned long>(size), image.pixels.data(), header.width, 0,
-                      header.height, header.channels == 1 ? TJPF_GRAY : TJPF_RGB, flags) != 0)
+                      header.height, format, flags) != 0)
         return error = "cannot decode its pixels (corrupt or truncated?): " + messageOf(handle.get()), false;
     out = std::move(image);
     return true;

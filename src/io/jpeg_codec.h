@@ -25,9 +25,10 @@ struct Header {
 // Limits are checked from the header, before anything of the image's size is allocated.
 bool readHeader(const unsigned char* bytes, std::size_t size, const ImageLimits& limits, Header& out,
                 std::string& error);
-// 8-bit samples, 1 or 3 channels. Any libjpeg warning (a truncated file, corrupt entropy data) fails the
-// decode: a half-grey texture is worse than a clear error.
-bool decode(const unsigned char* bytes, std::size_t size, const ImageLimits& limits, Image8& out,
-            std::string& error);
+// 8-bit samples, 1 or 3 channels (4 with `rgba`: RGB with alpha 255, greyscale spread to RGB, as a texture
+// wants them, written so by libjpeg-turbo without a copy). Any libjpeg warning (a truncated file, corrupt
+// entropy data) fails the decode: a half-grey texture is worse than a clear error.
+bool decode(const unsigned char* bytes, std::size_t size, const ImageLimits& limits, Image8& out, std::string& error,
+            bool rgba = false);
 
 } // namespace wrinkle::io::jpeg

@@ -31,6 +31,9 @@ const std::vector<ModeInfo>& modes() {
             {"debug-height", "DEBUG_HEIGHT"}};
         for (const auto& [name, define] : debugViews)
             t.push_back({name, "debug", "(debug view)", {define}, false, true, true, true});
+        for (ModeInfo& m : t) // the shaders that call sampleTangentNormal or read normalMap (shaders/*.frag)
+            m.samplesNormalMap =
+                m.name == "normalmap-object" || m.name == "normalmap-tangent" || m.name == "debug-normalmap-texel";
         return t;
     }();
     return table;

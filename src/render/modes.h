@@ -18,6 +18,7 @@ struct ModeInfo {
     bool needsUvs = false;      // reads textures through the mesh's uvs
     bool needsTangents = false; // reads the per-vertex tangent frame
     bool debugView = false;
+    bool samplesNormalMap = false; // reads the material's normal map (the others need not decode one)
 };
 
 struct VariantInfo {
