@@ -41,7 +41,8 @@ bool open(const unsigned char* bytes, std::size_t size, const ImageLimits& limit
     out.width = width;
     out.height = height;
     out.channels = colourspace == TJCS_GRAY ? 1 : 3;
-    if (w < 1 || h < 1) return error = "image has no pixels (" + sizeText + ")", false;
+    if (w < 1 || h < 1) // TurboJPEG accepts a file cut before its frame header and reports 0x0
+        return error = "cannot read its JPEG header (corrupt or truncated?): no image size (" + sizeText + ")", false;
     if (w > limits.maxSide || h > limits.maxSide)
         return error = "image is " + sizeText + "; each side may be at most " + std::to_string(limits.maxSide), false;
     if (w * h > limits.maxPixels)

@@ -165,7 +165,7 @@ TEST(ImageIo, PngCompressionLevelIsApplied) {
             for (int c = 0; c < 3; ++c) image.at(x, y, c) = std::uint8_t((x / 4 + y / 8 + c * 40) + (rng() % 3));
     WriteOptions stored, fast, small;
     stored.pngCompression = 0;
-    fast.pngCompression = 1; // run-length matching: on this noisy gradient as small as level 9, far faster
+    fast.pngCompression = 1; // libdeflate level 1, the default
     small.pngCompression = 9;
     writeImage(dir / "stored.png", image, stored);
     writeImage(dir / "fast.png", image, fast);
