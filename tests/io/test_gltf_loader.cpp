@@ -108,6 +108,24 @@ TEST(GltfLoader, NormalTangentTestLoadsWithGeneratedTangentsAndItsNormalMap) {
                 m.normal.image->height, scene.warnings.size());
 }
 
+TEST(GltfLoader, OnlyTheTexturesTheDrawsReadAreDecoded) {
+    // NormalTangentTest's three 2048² PNGs (base colour, metallic-roughness, normal), decoded ahead on every core.
+    const fs::path path = test::sharedAsset("NormalTangentTest/NormalTangentTest.glb");
+    GltfLoadOptions fragmentBlinnPhong;
+    fragmentBlinnPhong.decodeNormalTextures = false;
+    fragmentBlinnPhong.decodeMetallicRoughness = false;
+    GltfScene lean = loadGltf(path, fragmentBlinnPhong), full = loadGltf(path);
+    const GltfMaterial &l = lean.materials[0], &f = full.materials[0];
+    EXPECT_FALSE(l.normal.image);
+    ASSERT_TRUE(l.baseColor.image);
+    EXPECT_EQ(l.baseColor.image->pixels, f.baseColor.image->pixels);
+    EXPECT_EQ(l.metallic, 1.0f); // the factors alone: nothing averaged the texture in
+    // twin: the default options decode the normal map and average the metallic-roughness texture in
+    ASSERT_TRUE(f.normal.image);
+    EXPECT_EQ(f.normal.image->width, 2048);
+    EXPECT_LT(f.metallic, 1.0f);
+}
+
 TEST(GltfLoader, MirrorTestKeepsSuppliedTangentsExactlyWithBothHandednesses) {
     const fs::path path = test::sharedAsset("NormalTangentMirrorTest/NormalTangentMirrorTest.glb");
     GltfScene scene = loadGltf(path);
