@@ -42,7 +42,11 @@ struct ImageInfo {
 struct WriteOptions {
     // Key/value pairs stored in the file's metadata (e.g. "wrinkle:convention" = "y-up").
     std::vector<std::pair<std::string, std::string>> metadata;
-    // libdeflate level for PNG, 0 (stored) to 12; see kDefaultPngLevel in png_encoder.cpp for the measurements.
+    // libdeflate level for PNG, 0 (stored) to 12. Level 1 is the fastest that compresses; measured CPU time and
+    // size (Sub-filtered rows, 60 KiB calls as the encoder makes them): a smooth 4096² normal map 210 ms / 29.1 %
+    // at 1, 367 ms / 27.7 % at 2, 917 ms / 25.3 % at 6 (zlib's run-length level 1: 460 ms / 29.1 %); the
+    // benchmark's noisy one 430 ms / 59.6 % at 1, 631 ms / 59.5 % at 2; a 2048² render 46 ms / 3.5 % at 1,
+    // 51 ms / 3.1 % at 6. Above 1 every level costs 1.5-4x the time for 1-5 % less size.
     int pngCompression = 1;
     // OIIO "compression" for TIFF and EXR files: "none" is fastest; "zip" is smaller (TIFF, EXR).
     std::string tiffCompression = "zip";

@@ -1,5 +1,6 @@
 // The OpenImageIO half of src/io (see io/image_backend.h), built as the module libwrinkle_oiio.so: every
 // format OIIO reads and writes, decoding from memory, and text for contact-sheet labels.
+#include <algorithm>
 #include <cctype>
 #include <memory>
 #include <system_error>
@@ -81,7 +82,7 @@ void writeAs(const fs::path& file, const fs::path& named, const Image<T>& image,
     if (!out) fail(named, "no image format writes '" + named.extension().string() + "' files: " + oneLine(OIIO::geterror()));
     OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
     const std::string ext = lowerExtension(named);
-    if (ext == ".png") spec.attribute("png:compressionLevel", options.pngCompression);
+    if (ext == ".png") spec.attribute("png:compressionLevel", std::min(options.pngCompression, 9)); // zlib's 0-9
     if (ext == ".tif" || ext == ".tiff") spec.attribute("compression", options.tiffCompression);
     if (ext == ".exr") spec.attribute("compression", options.exrCompression);
     spec.attribute("oiio:UnassociatedAlpha", 1); // the bytes given are the bytes stored, alpha or not
