@@ -100,7 +100,8 @@ const std::vector<uint32_t>& ShaderCompiler::compile(const std::string& file, Vk
             folderDigest_ = shaderFolderDigest(shaderDir_);
         }
         Digest digest;
-        for (const std::string& part : {std::string(glslang::GetGlslVersionString()),
+        // "v2": entries written before the stamp check (never released) may be filed under stale sources.
+        for (const std::string& part : {std::string("wrinkle spirv cache v2"), std::string(glslang::GetGlslVersionString()),
                                         std::to_string(GLSLANG_VERSION_MAJOR) + "." + std::to_string(GLSLANG_VERSION_MINOR) +
                                             "." + std::to_string(GLSLANG_VERSION_PATCH),
                                         folderDigest_, key})

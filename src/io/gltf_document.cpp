@@ -5,7 +5,6 @@
 #include "io/gltf_document.h"
 
 #include <cstring>
-#include <fstream>
 #include <memory>
 #include <set>
 #include <system_error>
@@ -13,8 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "io/image_backend.h"
-#include "io/png_codec.h"
+#include "io/file_bytes.h"
 
 namespace wrinkle::io::gltf {
 
@@ -29,32 +27,6 @@ std::string oneLine(std::string text) {
         if (c == '\n' || c == '\r') c = ' ';
     while (!text.empty() && (text.back() == ' ' || text.back() == '.')) text.pop_back();
     return text;
-}
-
-// Regular files only (no /dev/zero, no fifo that never ends), at most `limit` bytes.
-bool readBoundedFile(const fs::path& path, std::uintmax_t limit, std::vector<unsigned char>& out,
-                     std::string& error) {
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) {
-        error = fs::exists(path, ec) ? "not a regular file" : "no such file";
-        return false;
-    }
-    std::uintmax_t size = fs::file_size(path, ec);
-    if (ec) {
-        error = ec.message();
-        return false;
-    }
-    if (size > limit) {
-        error = std::to_string(size) + " bytes, more than the " + std::to_string(limit) + " wrinkle reads";
-        return false;
-    }
-    std::ifstream in(path, std::ios::binary);
-    out.resize(std::size_t(size));
-    if (!in || (size > 0 && !in.read(reinterpret_cast<char*>(out.data()), std::streamsize(size)))) {
-        error = "cannot read it";
-        return false;
-    }
-    return true;
 }
 
 // tinygltf's file-system callbacks. tinygltf looks a relative uri up in the file's folder and then in
@@ -215,44 +187,6 @@ tinygltf::Model readDocument(Source& source, std::vector<std::string>& warnings)
     if (!warn.empty()) warnings.push_back(oneLine(warn));
     checkVersionAndExtensions(source, model);
     return model;
-}
-
-Image8 decodeImage(const Source& source, const tinygltf::Model& model, int imageIndex) {
-    std::string what = "image " + std::to_string(imageIndex);
-    if (imageIndex < 0 || std::size_t(imageIndex) >= model.images.size()) source.fail(what + " does not exist");
-    const tinygltf::Image& image = model.images[std::size_t(imageIndex)];
-    const std::vector<unsigned char>& bytes = image.image;
-    if (!image.uri.empty()) what += " (" + image.uri + ")";
-    if (bytes.empty()) source.fail(what + ": no data (file missing or unreadable)");
-    // glTF core allows PNG and JPEG; telling them apart by content also catches a wrong mimeType.
-    const bool png = png::hasPngSignature(bytes.data(), bytes.size());
-    if (!png && !png::hasJpegSignature(bytes.data(), bytes.size())) source.fail(what + ": neither PNG nor JPEG data");
-
-    const ImageLimits& limits = source.limits.image;
-    Image8 decoded;
-    if (png) {
-        png::Decoded d;
-        std::string error;
-        if (!png::decode(bytes.data(), bytes.size(), limits, d, error)) source.fail(what + ": " + error);
-        decoded = png::toImage<std::uint8_t>(d);
-    } else {
-        try {
-            decoded = imageBackend().decode8(bytes.data(), bytes.size(), "jpg", limits);
-        } catch (const Error& e) {
-            source.fail(what + ": " + e.what());
-        }
-    }
-    if (decoded.channels > 4) source.fail(what + ": " + std::to_string(decoded.channels) + " channels; 1-4 are read");
-    if (decoded.channels == 4) return decoded;
-    Image8 rgba(decoded.width, decoded.height, 4, 255);
-    const bool gray = decoded.channels < 3;
-    for (std::size_t p = 0, n = std::size_t(decoded.width) * std::size_t(decoded.height); p < n; ++p) {
-        const std::uint8_t* from = &decoded.pixels[p * std::size_t(decoded.channels)];
-        std::uint8_t* to = &rgba.pixels[p * 4];
-        for (int c = 0; c < 3; ++c) to[c] = from[gray ? 0 : c];
-        if (decoded.channels == 2) to[3] = from[1];
-    }
-    return rgba;
 }
 
 } // namespace wrinkle::io::gltf

@@ -1,7 +1,9 @@
-// Image files: PNG through libpng, every other format OpenImageIO knows through its module (loaded only
-// when needed); read any of them, write by extension, atomically.
+// Image files: PNG through libpng/libdeflate, JPEG through TurboJPEG (read only), every other format
+// OpenImageIO knows through its module (loaded only when needed); read any of them, write by extension,
+// atomically.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -16,6 +18,7 @@ struct ImageLimits {
     int maxSide = 16384;
     long long maxPixels = 256LL * 1024 * 1024;
     int maxChannels = 16;
+    std::uintmax_t maxFileBytes = 1ull << 30; // PNG and JPEG files are read whole into memory
 };
 
 // How a file stores its pixels: 8-bit and 16-bit unsigned integers keep their type; everything else
@@ -39,7 +42,12 @@ struct ImageInfo {
 struct WriteOptions {
     // Key/value pairs stored in the file's metadata (e.g. "wrinkle:convention" = "y-up").
     std::vector<std::pair<std::string, std::string>> metadata;
-    int pngCompression = 1; // zlib level; 1 is ~6x faster than OIIO's default on noisy images
+    // libdeflate level for PNG, 0 (stored) to 12. Level 1 is the fastest that compresses; measured CPU time and
+    // size (Sub-filtered rows, 60 KiB calls as the encoder makes them): a smooth 4096² normal map 210 ms / 29.1 %
+    // at 1, 367 ms / 27.7 % at 2, 917 ms / 25.3 % at 6 (zlib's run-length level 1: 460 ms / 29.1 %); the
+    // benchmark's noisy one 430 ms / 59.6 % at 1, 631 ms / 59.5 % at 2; a 2048² render 46 ms / 3.5 % at 1,
+    // 51 ms / 3.1 % at 6. Above 1 every level costs 1.5-4x the time for 1-5 % less size.
+    int pngCompression = 1;
     // OIIO "compression" for TIFF and EXR files: "none" is fastest; "zip" is smaller (TIFF, EXR).
     std::string tiffCompression = "zip";
     std::string exrCompression = "none";
