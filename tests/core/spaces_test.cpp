@@ -3,6 +3,7 @@
 #include "core_test_util.h"
 
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 namespace wrinkle {
@@ -18,6 +19,10 @@ TEST(Spaces, WorldToModelPointUndoesTheModelMatrix) {
     EXPECT_TRUE(near(worldToModelPoint(m, transformPoint(m, p)), p, 1e-5f));
     glm::vec3 d{1.0f, 0.0f, -1.0f};
     EXPECT_TRUE(near(worldToModelDirection(m, transformDirection(m, d)), d, 1e-5f));
+    // Must-fail twins, the neighbouring real functions swapped: a direction moved back as a point picks up
+    // the translation, a point moved back as a direction loses it.
+    EXPECT_FALSE(near(worldToModelPoint(m, transformDirection(m, d)), d, 0.1f));
+    EXPECT_FALSE(near(worldToModelDirection(m, transformPoint(m, p)), p, 0.1f));
     // Points feel the translation, directions do not.
     EXPECT_TRUE(near(transformPoint(modelMatrix({1, 2, 3}), glm::vec3(0.0f)), glm::vec3(1, 2, 3), 1e-6f));
     EXPECT_TRUE(
@@ -85,13 +90,14 @@ float modelVersusWorldShadingError(const glm::mat4& m) {
 }
 
 TEST(Spaces, ModelSpaceLightingIsExactForSimilaritiesOnly) {
-    EXPECT_LT(modelVersusWorldShadingError(modelMatrix({1, -2, 0.5f}, kAxis, 1.1f)), 1e-5f);
-    EXPECT_LT(modelVersusWorldShadingError(modelMatrix({1, -2, 0.5f}, kAxis, 1.1f, glm::vec3(3.0f))), 1e-5f);
-    EXPECT_LT(modelVersusWorldShadingError(modelMatrix({1, -2, 0.5f}, kAxis, 1.1f, {-2, 2, 2})), 1e-5f);
+    // Measured 2.4e-7, 1.2e-7 and 3e-8 (float rounding); the squashed twin below 0.367.
+    EXPECT_LT(modelVersusWorldShadingError(modelMatrix({1, -2, 0.5f}, kAxis, 1.1f)), 1e-6f);
+    EXPECT_LT(modelVersusWorldShadingError(modelMatrix({1, -2, 0.5f}, kAxis, 1.1f, glm::vec3(3.0f))), 1e-6f);
+    EXPECT_LT(modelVersusWorldShadingError(modelMatrix({1, -2, 0.5f}, kAxis, 1.1f, {-2, 2, 2})), 1e-6f);
     // Must-fail twin: under a non-uniform scale the model-space answer is visibly wrong, and the predicate
     // knows.
     glm::mat4 squashed = modelMatrix({1, -2, 0.5f}, kAxis, 1.1f, {1, 3, 1});
-    EXPECT_GT(modelVersusWorldShadingError(squashed), 0.05f);
+    EXPECT_GT(modelVersusWorldShadingError(squashed), 0.25f);
     EXPECT_FALSE(isRigidWithUniformScale(squashed));
 }
 
@@ -100,8 +106,10 @@ TEST(Spaces, NormalMatrixKeepsNormalsPerpendicularUnderNonUniformScale) {
     glm::vec3 n = glm::normalize(glm::vec3(1, 1, 0)), t = glm::normalize(glm::vec3(1, -1, 0.3f));
     t = glm::normalize(t - n * glm::dot(n, t));
     glm::vec3 tw = glm::mat3(m) * t;
-    EXPECT_NEAR(glm::dot(normalMatrix(m) * n, tw), 0.0f, 1e-5f);
-    EXPECT_GT(std::abs(glm::dot(glm::mat3(m) * n, tw)), 0.1f); // twin: M itself tilts the normal
+    EXPECT_NEAR(glm::dot(normalMatrix(m) * n, tw), 0.0f, 1e-5f); // measured 0
+    // Must-fail twin: the normal moved as any other direction (transformDirection, i.e. by M itself) tilts
+    // (measured cosine -0.88 to the moved tangent).
+    EXPECT_GT(std::abs(glm::dot(glm::normalize(transformDirection(m, n)), glm::normalize(tw))), 0.5f);
 }
 
 TEST(Spaces, WorldSpaceBitangentNeedsTheReflectionSign) {
@@ -114,7 +122,13 @@ TEST(Spaces, WorldSpaceBitangentNeedsTheReflectionSign) {
     glm::vec3 expected = glm::normalize(glm::mat3(m) * (glm::cross(n, t) * w)); // the model bitangent, moved
     glm::vec3 nw = glm::normalize(normalMatrix(m) * n), tw = glm::normalize(glm::mat3(m) * t);
     EXPECT_TRUE(near(glm::cross(nw, tw) * w * reflectionSign(m), expected, 1e-5f));
-    EXPECT_FALSE(near(glm::cross(nw, tw) * w, expected, 1.0f)); // twin: without the sign it points away
+    EXPECT_FALSE(near(glm::cross(nw, tw) * w, expected, 1.0f)); // twin, the old rule: no sign, points away
+    // Mirrored in two axes is a rotation (det > 0): no sign. A test of "any negative scale" would fail here.
+    glm::mat4 twice = modelMatrix({}, kAxis, 0.6f, {-1.5f, -1.5f, 1.5f});
+    EXPECT_EQ(reflectionSign(twice), 1.0f);
+    EXPECT_TRUE(near(glm::cross(glm::normalize(normalMatrix(twice) * n), glm::normalize(glm::mat3(twice) * t)) * w *
+                         reflectionSign(twice),
+                     glm::normalize(glm::mat3(twice) * (glm::cross(n, t) * w)), 1e-5f));
 }
 
 } // namespace

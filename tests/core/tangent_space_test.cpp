@@ -23,9 +23,11 @@ TEST(TriM, MapsTheUnitTriangleToTheTriangleAsOnTheSlide) {
 }
 
 TEST(TriM, ReadingTheSlideRowMajorIntoGlmIsDetected) {
-    // The slide's rows typed as GLM rows (the transpose) no longer maps P1 -> V1.
-    glm::mat4 rowMajor = glm::transpose(triM(kP0, kP1, kP2, kN));
-    EXPECT_FALSE(near(rowMajor * glm::vec4(1, 0, 0, 1), glm::vec4(kP1, 1.0f), 1e-3f));
+    // The slide's `p x TriM` typed literally, as GLM's row-vector product (which reads the matrix's columns
+    // as its rows), no longer maps P1 -> V1: what lectureTimes() exists to prevent.
+    glm::mat4 m = triM(kP0, kP1, kP2, kN);
+    EXPECT_FALSE(near(glm::vec4(1, 0, 0, 1) * m, glm::vec4(kP1, 1.0f), 1e-3f));
+    EXPECT_FALSE(near(glm::vec4(0, 0, 1, 0) * m, glm::vec4(kN, 0.0f), 1e-3f));
 }
 
 TEST(Uvw, MapsTheUnitTriangleToTheUvTriangle) {
@@ -56,6 +58,17 @@ TEST(UvwToObject, RowsAreTheClosedFormTBNAndP) {
     EXPECT_TRUE(near(m[1], glm::vec4(d.dPdv, 0), 1e-5f));
     EXPECT_TRUE(near(m[2], glm::vec4(kN, 0), 1e-6f));
     EXPECT_TRUE(near(m[3], glm::vec4(kP0 - kUv0.x * d.dPdu - kUv0.y * d.dPdv, 1), 1e-5f)); // P(uv = 0)
+    // Must-fail twins, the closed form fed the wrong uvs: the OpenGL origin (v' = 1 - v) negates dP/dv;
+    // u and v swapped (a flipped channel) gives dP/dv for dP/du.
+    auto openGl = [](glm::vec2 uv) { return glm::vec2(uv.x, 1.0f - uv.y); };
+    auto swapped = [](glm::vec2 uv) { return glm::vec2(uv.y, uv.x); };
+    TriangleDerivatives flippedV =
+        triangleDerivatives(kP0, kP1, kP2, openGl(kUv0), openGl(kUv1), openGl(kUv2));
+    TriangleDerivatives flippedChannels =
+        triangleDerivatives(kP0, kP1, kP2, swapped(kUv0), swapped(kUv1), swapped(kUv2));
+    EXPECT_TRUE(near(flippedV.dPdu, d.dPdu, 1e-5f)); // T does not care where v starts...
+    EXPECT_FALSE(near(m[1], glm::vec4(flippedV.dPdv, 0), 1e-2f)); // ...B does
+    EXPECT_FALSE(near(m[0], glm::vec4(flippedChannels.dPdu, 0), 1e-2f));
 }
 
 // A plane through `origin` with orthonormal in-plane axes (ex, ey) and uv = A (x, y) + offset: then
@@ -88,10 +101,17 @@ TEST_P(PlaneWithAffineUvs, TriangleDerivativesAreExactlyTheUvPartials) {
         EXPECT_TRUE(near(d.dPdu, dPdu, 1e-5f * glm::length(dPdu))) << GetParam().name;
         EXPECT_TRUE(near(d.dPdv, dPdv, 1e-5f * glm::length(dPdv))) << GetParam().name;
         EXPECT_EQ(d.uvDeterminant < 0.0f, glm::determinant(a) < 0.0f) << "orientation, " << GetParam().name;
-        // Must-fail twin: T = e1 / du1, the "tangent is the first edge" shortcut, is wrong in general.
-        glm::vec3 shortcut = (p[1] - p[0]) / (uv[1].x - uv[0].x);
+        // Must-fail twins, the real solve fed the uvs with u and v swapped (a flipped channel): its dP/du is
+        // the true dP/dv and its orientation the opposite. (And the corners in another order, which a correct
+        // solve does not notice: the check above is not one lucky corner.)
+        glm::vec2 swapped[3];
+        for (int i = 0; i < 3; ++i) swapped[i] = {uv[i].y, uv[i].x};
+        TriangleDerivatives flipped = triangleDerivatives(p[0], p[1], p[2], swapped[0], swapped[1], swapped[2]);
+        EXPECT_FALSE(near(flipped.dPdu, dPdu, 1e-2f * glm::length(dPdu))) << GetParam().name;
+        EXPECT_NE(flipped.uvDeterminant < 0.0f, d.uvDeterminant < 0.0f) << GetParam().name;
         if (generalTriangle) {
-            EXPECT_FALSE(near(shortcut, dPdu, 1e-2f * glm::length(dPdu))) << GetParam().name;
+            TriangleDerivatives rotated = triangleDerivatives(p[1], p[2], p[0], uv[1], uv[2], uv[0]);
+            EXPECT_TRUE(near(rotated.dPdu, dPdu, 1e-5f * glm::length(dPdu))) << GetParam().name;
         }
     }
 }
