@@ -45,23 +45,31 @@ TEST_P(EveryProceduralMesh, HasUnitNormalsValidFramesAndNoUnusedVertex) {
     }
 }
 
-TEST_P(EveryProceduralMesh, WindsCounterClockwiseSeenFromOutside) {
-    Mesh mesh = GetParam().make();
+// Every triangle has area and its face normal on the side of its corners' normals.
+::testing::AssertionResult windsCounterClockwise(const Mesh& mesh) {
     for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
         const Vertex &a = mesh.vertices[mesh.indices[3 * t]], &b = mesh.vertices[mesh.indices[3 * t + 1]],
                      &c = mesh.vertices[mesh.indices[3 * t + 2]];
         glm::vec3 face = glm::cross(b.position - a.position, c.position - a.position);
-        ASSERT_GT(glm::length(face), 0.0f) << "triangle " << t << " has no area";
+        if (!(glm::length(face) > 0.0f)) return ::testing::AssertionFailure() << "triangle " << t << " has no area";
         face = glm::normalize(face);
         for (const Vertex* v : {&a, &b, &c})
-            ASSERT_GT(glm::dot(face, v->normal), 0.0f) << "triangle " << t;
+            if (!(glm::dot(face, v->normal) > 0.0f))
+                return ::testing::AssertionFailure() << "triangle " << t << " winds clockwise";
     }
-    // Must-fail twin: the same check on reversed triangles fails at once.
+    return ::testing::AssertionSuccess();
+}
+
+TEST_P(EveryProceduralMesh, WindsCounterClockwiseSeenFromOutside) {
+    Mesh mesh = GetParam().make();
+    EXPECT_TRUE(windsCounterClockwise(mesh));
+    // Must-fail twins: the same mesh with its last triangle reversed, and with its normals flipped.
     Mesh reversed = mesh;
-    std::swap(reversed.indices[1], reversed.indices[2]);
-    const Vertex &a = reversed.vertices[reversed.indices[0]], &b = reversed.vertices[reversed.indices[1]],
-                 &c = reversed.vertices[reversed.indices[2]];
-    EXPECT_LT(glm::dot(glm::cross(b.position - a.position, c.position - a.position), a.normal), 0.0f);
+    std::swap(reversed.indices[reversed.indices.size() - 2], reversed.indices.back());
+    EXPECT_FALSE(windsCounterClockwise(reversed));
+    Mesh inward = mesh;
+    for (Vertex& v : inward.vertices) v.normal = -v.normal;
+    EXPECT_FALSE(windsCounterClockwise(inward));
 }
 
 TEST_P(EveryProceduralMesh, RebuildingFindsNothingDegenerateOrMixed) {
@@ -134,29 +142,25 @@ TEST(Procedural, SeamVerticesAreDuplicatedWithTheirOwnUv) {
 struct AngleError {
     float mean = 0.0f;
     float max = 0.0f;
+    int count = 0;
 };
 
 AngleError tangentErrorAgainst(const Mesh& mesh, float margin, glm::vec3 (*analytic)(glm::vec2)) {
     AngleError e;
-    int count = 0;
     for (const Vertex& v : mesh.vertices) {
         if (v.uv.x < margin || v.uv.x > 1.0f - margin || v.uv.y < margin || v.uv.y > 1.0f - margin) continue;
         float degrees = test::angleDegrees(glm::vec3(v.tangent), analytic(v.uv));
         e.mean += degrees;
         e.max = std::max(e.max, degrees);
-        ++count;
+        ++e.count;
     }
-    e.mean /= float(count);
+    e.mean /= float(e.count);
     return e;
 }
 
 glm::vec3 sphereDpDu(glm::vec2 uv) {
     float phi = glm::two_pi<float>() * uv.x;
     return {std::cos(phi), 0.0f, -std::sin(phi)};
-}
-glm::vec3 sphereDpDv(glm::vec2 uv) { // the wrong axis, for the twin
-    float phi = glm::two_pi<float>() * uv.x, theta = glm::pi<float>() * uv.y;
-    return {std::cos(theta) * std::sin(phi), -std::sin(theta), std::cos(theta) * std::cos(phi)};
 }
 glm::vec3 torusDpDu(glm::vec2 uv) {
     return sphereDpDu(uv);
@@ -165,27 +169,41 @@ glm::vec3 torusDpDu(glm::vec2 uv) {
 // Measures and prints (the numbers go in the note).
 AngleError measured(const char* label, const Mesh& mesh, float margin, glm::vec3 (*analytic)(glm::vec2)) {
     AngleError e = tangentErrorAgainst(mesh, margin, analytic);
-    std::printf("%s: mean %.5f deg, max %.5f deg\n", label, double(e.mean), double(e.max));
+    std::printf("%s: mean %.5f deg, max %.5f deg over %d vertices\n", label, double(e.mean), double(e.max), e.count);
     return e;
+}
+
+// The builder run the wrong way, for the twins: u and v swapped in the mesh (a flipped channel), so its
+// T follows dP/dv. Printed like the measurements above; the uvs are put back for the comparison.
+AngleError withUvChannelsSwapped(const char* label, Mesh mesh, float margin, glm::vec3 (*analytic)(glm::vec2)) {
+    for (Vertex& v : mesh.vertices) v.uv = {v.uv.y, v.uv.x};
+    buildTangentFrames(mesh);
+    for (Vertex& v : mesh.vertices) v.uv = {v.uv.y, v.uv.x};
+    return measured(label, mesh, margin, analytic);
 }
 
 TEST(Procedural, SphereTangentsFollowTheAnalyticDpDu) {
     Mesh sphere = makeUvSphere(64, 32);
     AngleError interior =
         measured("sphere 64x32, 2 rings off the poles and seam", sphere, 2.0f / 32.0f, sphereDpDu);
-    EXPECT_LT(interior.mean, 0.005f);
-    EXPECT_LT(interior.max, 0.1f);
-    // Must-fail twin: the same measure against dP/dv is ~90 degrees, so the bound above means something.
-    EXPECT_GT(tangentErrorAgainst(sphere, 2.0f / 32.0f, sphereDpDv).mean, 89.0f);
+    EXPECT_EQ(interior.count, 1653);
+    EXPECT_LT(interior.mean, 0.0005f); // measured 0.00010 deg (float rounding)
+    EXPECT_LT(interior.max, 0.04f);    // measured 0.0198 deg
+    // Must-fail twin: the builder on the sphere with u and v swapped follows dP/dv, 90 degrees away.
+    AngleError twin = withUvChannelsSwapped("twin: sphere with u and v swapped", sphere, 2.0f / 32.0f, sphereDpDu);
+    EXPECT_GT(twin.mean, 89.0f); // measured 89.91
 }
 
 TEST(Procedural, TorusTangentsFollowTheAnalyticDpDu) {
     Mesh torus = makeTorus(48, 24);
     AngleError interior = measured("torus 48x24, off the seams", torus, 1.0f / 48.0f, torusDpDu);
-    EXPECT_LT(interior.mean, 0.005f);
-    EXPECT_LT(interior.max, 0.1f);
+    EXPECT_EQ(interior.count, 1081);
+    EXPECT_LT(interior.mean, 0.001f); // measured 0.00029 deg
+    EXPECT_LT(interior.max, 0.04f);   // measured 0.0198 deg
+    AngleError twin = withUvChannelsSwapped("twin: torus with u and v swapped", torus, 1.0f / 48.0f, torusDpDu);
+    EXPECT_GT(twin.mean, 89.0f); // measured 90.00
     // A seam vertex sees one side only: off by up to half a segment's turn, 360 / 48 / 2 = 3.75 degrees.
-    EXPECT_LT(measured("torus 48x24, everywhere", torus, 0.0f, torusDpDu).max, 3.8f);
+    EXPECT_LT(measured("torus 48x24, everywhere", torus, 0.0f, torusDpDu).max, 3.8f); // measured 3.74998
 }
 
 TEST(Procedural, BadParametersThrow) {
