@@ -2,6 +2,7 @@
 // Each comparison has a twin that must fail (the test could tell a wrong converter from a right one).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -63,9 +64,12 @@ TEST(NormalEncoding, EveryCodeSurvivesDecodeThenEncode) {
     EXPECT_EQ(encodeNormal8(-1.0f), 0);
     EXPECT_EQ(encodeNormal8(0.0f), 128); // round(127.5) rounds half up
     EXPECT_EQ(encodeNormal8(1.0f), 255);
-    EXPECT_EQ(encodeNormal16(1.0f), 65535);
-    // The slide's (N+1.0)*255.0 does not fit a byte: at n = 1 it asks for 510.
-    EXPECT_GT((1.0 + 1.0) * 255.0, 255.0);
+    EXPECT_EQ(encodeNormal16(1.0f), 65535); // the slide's (N+1.0)*255.0 would ask for 510 at n = 1
+    // Must-fail twin: codes decoded at the wrong depth (8-bit codes through the 16-bit decoder) do not come
+    // back: only code 0 (n = -1) survives.
+    int lost = 0;
+    for (int c = 0; c < 256; ++c) lost += encodeNormal8(decodeNormal16(std::uint16_t(c))) != c;
+    EXPECT_EQ(lost, 255);
 }
 
 TEST(NormalEncoding, WorstCaseAngularErrorIsTheDerivedBound) {
@@ -84,13 +88,15 @@ TEST(NormalEncoding, WorstCaseAngularErrorIsTheDerivedBound) {
                 glm::dvec3 coded(decodeNormal8(encodeNormal8(float(n.x))), decodeNormal8(encodeNormal8(float(n.y))),
                                  decodeNormal8(encodeNormal8(float(n.z))));
                 worst = std::max(worst, angleBetween(n, coded));
-                auto truncate = [](double v) { return std::floor((v + 1.0) * 127.5) / 127.5 - 1.0; };
-                worstTruncating = std::max(worstTruncating, angleBetween(n, {truncate(n.x), truncate(n.y), truncate(n.z)}));
+                // The twin's input: the real encoder fed n half a code low, which is what truncating
+                // instead of rounding does (floor(x) = round(x - 0.5)).
+                auto truncated = [](double v) { return decodeNormal8(encodeNormal8(float(v - 1.0 / 255.0))); };
+                worstTruncating = std::max(worstTruncating, angleBetween(n, {truncated(n.x), truncated(n.y), truncated(n.z)}));
             }
     RecordProperty("worst_8bit_error_deg", std::to_string(worst * 180.0 / kPi));
     EXPECT_LE(worst, kWorst8 * (1.0 + 1e-6));
     EXPECT_GE(worst, 0.97 * kWorst8); // the bound is tight, not just safe
-    EXPECT_GT(worstTruncating, 1.3 * kWorst8); // must-fail twin: truncation instead of rounding breaks it
+    EXPECT_GT(worstTruncating, 1.3 * kWorst8); // must-fail twin (measured 1.414 x): truncation breaks the bound
     EXPECT_NEAR(worstQuantisationAngle(16), std::asin(std::sqrt(3.0) / 65535.0), 1e-12);
 }
 
@@ -160,9 +166,9 @@ TEST(HeightToNormal, LinearRampIsTheExactConstantNormalForEveryInputType) {
                 ASSERT_LT(angleBetween(expected, decodeTexel(nf, x, y)), 1e-5) << toString(filter);
                 ASSERT_LT(angleBetween(expected16, decodeTexel(n16, x, y)), 1e-6) << toString(filter);
             }
-        // must-fail twin: a ramp with the other sign of b is clearly distinguished
-        glm::dvec3 wrongSign = glm::normalize(glm::dvec3(-strength * a, -strength * b, 1.0));
-        EXPECT_GT(angleBetween(wrongSign, decodeTexel(nf, 10, 10)), 0.3);
+        // must-fail twin: the real converter with DirectX green (the other sign of dy) misses it clearly
+        auto down = heightToNormal<float>(ramp, withOptions(float(strength), filter, BorderWrap::Clamp, GreenAxis::YDown));
+        EXPECT_GT(angleBetween(expected, decodeTexel(down, 10, 10)), 0.3); // measured 0.534 rad
     }
 }
 
@@ -185,23 +191,25 @@ TEST(HeightToNormal, SinusoidMatchesItsClosedFormWithinTheQuantisationBound) {
     for (HeightFilter filter : kFilters) {
         auto n8 = heightToNormal<std::uint8_t>(field, withOptions(float(strength), filter));
         auto nf = heightToNormal<float>(field, withOptions(float(strength), filter));
-        double worst8 = 0, worstFloat = 0, worstContinuous = 0;
+        // The twin: the real converter with the neighbouring filter (central for the smoothing ones, Sobel
+        // for central) against this filter's closed form.
+        HeightFilter neighbour = filter == HeightFilter::Central ? HeightFilter::Sobel : HeightFilter::Central;
+        auto other8 = heightToNormal<std::uint8_t>(field, withOptions(float(strength), neighbour));
+        double worst8 = 0, worstFloat = 0, worstNeighbour = 0;
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x) {
                 glm::dvec2 g = strength * sinusoidGradient(A, wx, wy, x, y, filter);
                 glm::dvec3 expected = glm::normalize(glm::dvec3(-g.x, -g.y, 1.0));
                 worst8 = std::max(worst8, angleBetween(expected, decodeTexel(n8, x, y)));
                 worstFloat = std::max(worstFloat, angleBetween(expected, decodeTexel(nf, x, y)));
-                glm::dvec2 exact = strength * A *
-                                   glm::dvec2(wx * std::cos(wx * x) * std::cos(wy * y), wy * std::sin(wx * x) * std::sin(wy * y));
-                worstContinuous = std::max(worstContinuous, angleBetween(glm::normalize(glm::dvec3(-exact, 1.0)),
-                                                                         decodeTexel(n8, x, y)));
+                worstNeighbour = std::max(worstNeighbour, angleBetween(expected, decodeTexel(other8, x, y)));
             }
-        EXPECT_LE(worstFloat, 2e-6) << toString(filter);
-        EXPECT_LE(worst8, kWorst8 + 2e-6) << toString(filter);
+        EXPECT_LE(worstFloat, 5e-7) << toString(filter); // measured 0.9e-7 to 1.2e-7 rad
+        EXPECT_LE(worst8, kWorst8 + 2e-6) << toString(filter); // the derived bound; measured 0.82 to 0.90 of it
         EXPECT_GT(worst8, 0.5 * kWorst8) << "8-bit output is quantised, so some texel shows it";
-        // must-fail twin: the continuous derivative is not what a 3-tap filter measures at this frequency
-        EXPECT_GT(worstContinuous, 2 * kWorst8) << toString(filter) << " " << worstContinuous;
+        // must-fail twin: the neighbouring filter's map misses this filter's closed form (measured 2.4 to 3.0
+        // times the 8-bit bound)
+        EXPECT_GT(worstNeighbour, 2 * kWorst8) << toString(filter) << " " << worstNeighbour;
     }
 }
 
@@ -232,8 +240,9 @@ TEST(HeightToNormal, HemisphereMatchesItsClosedFormAndTheSphereNormal) {
             worstDown = std::max(worstDown, angleBetween(sphere, decodeTexel(nDown, x, y)));
         }
     EXPECT_LE(worst8, kWorst8 + 2e-6);
-    EXPECT_LE(worstSphere, 0.05 * kPi / 180) << "central differences' truncation error on a radius-60 sphere";
-    EXPECT_GT(worstDown, 30 * kPi / 180) << "must-fail twin: DirectX green tilts the upper half the wrong way";
+    // central differences' truncation error on a radius-60 sphere: measured 0.0093 deg
+    EXPECT_LE(worstSphere, 0.02 * kPi / 180);
+    EXPECT_GT(worstDown, 60 * kPi / 180) << "must-fail twin: DirectX green tilts the upper half the wrong way"; // 73.8
 }
 
 // ---- borders, mirrors, equivalences ----------------------------------------------------------------------
@@ -267,7 +276,7 @@ TEST(HeightToNormal, RepeatWrapsToTheOppositeEdgeAndClampHoldsTheEdge) {
             EXPECT_EQ(rp.at(y, 0, c), rp.at(y, 16, c));
             clampDiffers += cl.at(0, y, c) != cl.at(8, y, c);
         }
-    EXPECT_GT(clampDiffers, 10);
+    EXPECT_GT(clampDiffers, 70); // measured 89 of the 96 border values
 }
 
 TEST(HeightToNormal, YDownOfTheFlippedMapIsTheFlippedYUpMapBitForBit) {
@@ -298,6 +307,7 @@ TEST(HeightToNormal, FastPathsAgreeBitForBitWithScalarAndAcrossThreadCounts) {
         auto scalar8 = heightToNormal<std::uint8_t>(height, options);
         auto scalar16 = heightToNormal<std::uint16_t>(height, options);
         auto scalarF = heightToNormal<float>(height, options);
+        ASSERT_EQ(scalar8.pixels.size(), 1037u * 67u * 3u); // not two empty images
         for (int threads : {1, 2, 7}) {
             options.threads = threads;
             options.simd = true;
@@ -322,7 +332,7 @@ TEST(HeightToNormal, FastPathsAgreeBitForBitWithScalarAndAcrossThreadCounts) {
 TEST(HeightToNormal, GradientTableGivesTheKernelsBitsUnderEveryOption) {
     Image8 height = randomHeights(523, 41, 5);
     height.at(7, 3) = 255, height.at(9, 3) = 0, height.at(8, 2) = 0, height.at(8, 4) = 255; // dx = -255, dy = -255
-    std::size_t variants = 0;
+    std::size_t saturated = 0;
     for (float strength : {0.5f, 5.0f, 3000.0f})
         for (BorderWrap wrap : {BorderWrap::Repeat, BorderWrap::Clamp})
             for (GreenAxis green : {GreenAxis::YUp, GreenAxis::YDown})
@@ -341,9 +351,11 @@ TEST(HeightToNormal, GradientTableGivesTheKernelsBitsUnderEveryOption) {
                         options.green = green == GreenAxis::YUp ? GreenAxis::YDown : GreenAxis::YUp;
                         // Twin: the table honours the options (a table built for the other axis differs).
                         EXPECT_NE(heightToNormal<std::uint8_t>(height, options).pixels, looked.pixels);
-                        ++variants;
+                        if (strength > 1000.0f)
+                            saturated += std::size_t(std::count_if(looked.pixels.begin(), looked.pixels.end(),
+                                                                   [](std::uint8_t c) { return c == 0 || c == 255; }));
                     }
-    EXPECT_EQ(variants, 48u);
+    EXPECT_GT(saturated, 30000u); // measured 38664: the saturating strength does reach the ends of the codes
 }
 
 TEST(HeightToNormal, LargeImagesUseTheTableByDefaultWithTheSameBits) {
