@@ -1,5 +1,6 @@
 // Per-vertex tangent frames: handedness rule, mirror split, degenerate input, angle weighting, random meshes.
 #include "core/corner_accumulation.h"
+#include "core/cpu_features.h"
 #include "core/error.h"
 #include "core/procedural.h"
 #include "core/tangent_frames.h"
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <gtest/gtest.h>
 #include <random>
@@ -171,8 +173,14 @@ TEST(TangentFrames, CornersAreWeightedByTheirAngleAsMikkTSpaceDoes) {
     EXPECT_EQ(mesh.vertices[0].tangent.w, 1.0f);
     glm::vec3 expected = glm::normalize(glm::half_pi<float>() * tA + angleB * tB);
     EXPECT_LT(test::angleDegrees(glm::vec3(mesh.vertices[0].tangent), expected), 0.05f);
-    // Must-fail twin: an unweighted average lands ~19 degrees away.
-    EXPECT_GT(test::angleDegrees(glm::vec3(mesh.vertices[0].tangent), tA + tB), 10.0f);
+    // Must-fail twin: the builder on the same mesh with B's corner opened to a right angle (same uvs'
+    // rotation, so the same tB) weights both triangles alike, as an unweighted builder would weight the
+    // mesh above: it lands ~19 degrees from the weighted answer.
+    Mesh opened = mesh;
+    opened.vertices[3] = vertexAt({-1, 1, 0}, rotatedUv({-1, 1, 0}));
+    opened.vertices[4] = vertexAt({-1, -1, 0}, rotatedUv({-1, -1, 0}));
+    buildTangentFrames(opened);
+    EXPECT_GT(test::angleDegrees(glm::vec3(opened.vertices[0].tangent), expected), 10.0f);
 }
 
 TEST(TangentFrames, NonUnitNormalsStillGivePerpendicularUnitTangents) {
@@ -237,8 +245,10 @@ TEST(TangentFrames, RandomMeshesAlwaysGetValidFrames) {
         splits += stats.splitVertices;
         degenerate += stats.degenerateTriangles;
     }
-    EXPECT_GT(splits, 100u); // the soups did exercise both paths
-    EXPECT_GT(degenerate, 10u);
+    // The soups did exercise both paths: measured 5994 split vertices (bound at half: a new grouping rule may
+    // split differently) and 6268 degenerate triangles.
+    EXPECT_GT(splits, 3000u);
+    EXPECT_GT(degenerate, 5000u);
 }
 
 // The 8-lane AVX2 paths (where this CPU has them) and the 4-lane ones every other CPU takes must do the
@@ -281,8 +291,12 @@ TEST(TangentFrames, EightAndFourLanePassesGiveTheSameBits) {
             }
         }
     }
-    EXPECT_GT(left, 1000u);
-    EXPECT_GT(degenerate, 10u);
+    EXPECT_GT(left, 9000u);       // measured 10474 left-handed corners
+    EXPECT_GT(degenerate, 4000u); // measured 4754 degenerate triangles
+    // What was compared, in the test's output: without AVX2 both requests take the 4-lane path.
+    const char* compared = cpuHasAvx2() ? "8 lanes (AVX2) against 4" : "4 lanes against 4: no AVX2, determinism only";
+    RecordProperty("lanes_compared", compared);
+    std::printf("lane passes compared: %s\n", compared);
 }
 
 TEST(TangentFrames, AnIndexOutOfRangeIsRefusedInFullAndShortGroups) {
