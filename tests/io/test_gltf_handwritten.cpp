@@ -166,6 +166,13 @@ TEST(GltfHandwritten, MissingNormalsAreFlatPerTriangle) {
         glm::vec3 expected = i < 6 ? glm::vec3(0, -s, s) : glm::vec3(0, s, s);
         EXPECT_NEAR(glm::length(m.vertices[i].normal - expected), 0.0f, 1e-6f) << "vertex " << i;
     }
+    // Must-fail twin: the loader's other rule, smooth normals, keeps the 6 vertices and bends the ridge's
+    // normals to +z, the average of the two faces.
+    GltfLoadOptions smooth;
+    smooth.missingNormals = MissingNormals::Smooth;
+    const Mesh& welded = *loadGltf(b.write(dir, "roofSmooth"), smooth).primitives.at(0).mesh;
+    ASSERT_EQ(welded.vertices.size(), 6u);
+    EXPECT_NEAR(glm::length(welded.vertices[2].normal - glm::vec3(0, 0, 1)), 0.0f, 1e-6f);
 }
 
 TEST(GltfHandwritten, NodeTransformsTrsMatrixAndMirroring) {

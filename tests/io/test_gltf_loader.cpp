@@ -53,10 +53,10 @@ const Mesh& onlyMesh(const GltfScene& scene) {
     return *scene.primitives.at(0).mesh;
 }
 
-// Measured on NormalTangentMirrorTest (ASan build, GCC 12): mean 0.058 deg, max 0.977 deg, every one of the
-// 2770 handednesses agreeing (0 split vertices). Bounds with a margin:
-constexpr double kMeanAngleBound = 0.1;
-constexpr double kMaxAngleBound = 1.5;
+// Measured on NormalTangentMirrorTest (Release and ASan builds, GCC 12): mean 0.0585 deg, max 0.977 deg, every
+// one of the 2770 handednesses agreeing (0 split vertices). Bounds with a margin of about a fifth:
+constexpr double kMeanAngleBound = 0.07;
+constexpr double kMaxAngleBound = 1.1;
 constexpr double kSignRateBound = 0.999;
 
 bool finite(glm::vec4 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
@@ -86,16 +86,22 @@ TEST(GltfLoader, NormalTangentTestLoadsWithGeneratedTangentsAndItsNormalMap) {
     }
     const GltfMaterial& m = scene.materials[0];
     ASSERT_TRUE(m.normal.image);
-    EXPECT_GT(m.normal.image->width, 0);
+    EXPECT_EQ(m.normal.image->width, 2048);
+    EXPECT_EQ(m.normal.image->height, 2048);
     EXPECT_EQ(m.normal.image->channels, 4);
-    EXPECT_TRUE(m.baseColor.image);
+    ASSERT_TRUE(m.baseColor.image);
     EXPECT_TRUE(m.doubleSided);
     // A tangent-space normal map points mostly along +Z: its mean blue channel is well above 128.
     double blue = 0.0;
     for (std::size_t i = 2; i < m.normal.image->pixels.size(); i += 4) blue += m.normal.image->pixels[i];
     blue /= double(m.normal.image->pixels.size() / 4);
     RecordProperty("normal_map_mean_blue", std::to_string(blue));
-    EXPECT_GT(blue, 200.0);
+    EXPECT_GT(blue, 250.0); // measured 252.7 (a flat map would be 255)
+    // Twin: the other texture the loader decoded, the base colour, is no normal map (measured mean blue 180.8).
+    double baseBlue = 0.0;
+    for (std::size_t i = 2; i < m.baseColor.image->pixels.size(); i += 4) baseBlue += m.baseColor.image->pixels[i];
+    baseBlue /= double(m.baseColor.image->pixels.size() / 4);
+    EXPECT_LT(baseBlue, 250.0);
     // The accessor's min/max, since both nodes have identity transforms.
     EXPECT_NEAR(scene.boundsMin.x, -1.11f, 1e-4f);
     EXPECT_NEAR(scene.boundsMin.y, -1.2f, 1e-4f);

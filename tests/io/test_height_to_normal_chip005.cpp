@@ -128,17 +128,21 @@ TEST(HeightToNormalChip005, MatchesItsNormalGLAndClearlyNotItsNormalDX) {
     RecordProperty("fitted_strength", std::to_string(gl.strength));
     RecordProperty("mean_error_gl_deg", std::to_string(gl.meanDegrees));
     RecordProperty("mean_error_dx_deg", std::to_string(dx));
-    EXPECT_GT(gl.strength, 1.0);
-    EXPECT_LT(gl.strength, 8.0);
-    EXPECT_LT(gl.meanDegrees, 3.6);
-    EXPECT_LT(gl8, gl.meanDegrees + 0.1); // 8-bit output costs almost nothing on top
-    EXPECT_LT(gl.meanDegrees, 0.9 * flat) << "the fitted map must explain the bake better than no map at all";
-    EXPECT_LT(glBlock, 0.7 * flatBlock) << "in the band both maps carry, most of the bake is explained";
+    // Measured (GCC 12, Release): strength 2.35 texels, mean 3.272 deg (8-bit output 3.266), flat 4.026,
+    // DX at that strength 4.538, DX's own best 4.006 at strength 0.25 (the search's floor); 4x4 blocks:
+    // GL 1.277, flat 2.084, DX 2.409 deg.
+    EXPECT_GT(gl.strength, 2.0);
+    EXPECT_LT(gl.strength, 2.8);
+    EXPECT_LT(gl.meanDegrees, 3.4);
+    EXPECT_LT(gl8, gl.meanDegrees + 0.05); // 8-bit output costs almost nothing on top
+    EXPECT_LT(gl.meanDegrees, 0.85 * flat) << "the fitted map must explain the bake better than no map at all";
+    EXPECT_LT(glBlock, 0.65 * flatBlock) << "in the band both maps carry, most of the bake is explained";
     // Must-fail twins: the DirectX map is the wrong convention. At the fitted strength it is worse than a
-    // flat map; left free, its best strength is (almost) no bump at all.
-    EXPECT_GT(dx, flat);
-    EXPECT_GT(dxBlock, 1.8 * glBlock);
-    EXPECT_GT(dxBest.meanDegrees, 0.97 * flat);
+    // flat map (measured 1.127x); left free, its best strength is (almost) no bump at all: the search's floor.
+    EXPECT_GT(dx, 1.08 * flat);
+    EXPECT_GT(dxBlock, 1.8 * glBlock); // measured 1.89x
+    EXPECT_GT(dxBest.meanDegrees, 0.97 * flat); // measured 0.995x
+    EXPECT_LT(dxBest.strength, 0.3);
 }
 
 TEST(HeightToNormalChip005, YDownOutputMatchesNormalDXAsWellAsYUpMatchesNormalGL) {
@@ -146,8 +150,8 @@ TEST(HeightToNormalChip005, YDownOutputMatchesNormalDXAsWellAsYUpMatchesNormalGL
     const double up = meanErrorDegrees<float>(strength, HeightFilter::Central, GreenAxis::YUp, chip005().gl);
     const double down = meanErrorDegrees<float>(strength, HeightFilter::Central, GreenAxis::YDown, chip005().dx);
     const double crossed = meanErrorDegrees<float>(strength, HeightFilter::Central, GreenAxis::YDown, chip005().gl);
-    EXPECT_NEAR(down, up, 0.05);
-    EXPECT_GT(crossed, 1.25 * up); // twin (measured 1.40x)
+    EXPECT_NEAR(down, up, 0.05);   // measured 3.234 against 3.272 deg (0.038 apart)
+    EXPECT_GT(crossed, 1.3 * up); // twin (measured 1.40x)
 }
 
 TEST(HeightToNormalChip005, EveryFilterFitsAtTheSameStrengthScale) {
@@ -159,9 +163,10 @@ TEST(HeightToNormalChip005, EveryFilterFitsAtTheSameStrengthScale) {
         std::printf("Chip005 %s: strength %.2f, mean error %.3f deg\n", toString(filter).c_str(), fits.back().strength,
                     fits.back().meanDegrees);
     }
+    // Measured: central 2.35, sobel 2.47, scharr 2.45 texels (within 5 %); means 3.255 to 3.272 deg.
     for (const Fit& fit : fits) {
-        EXPECT_NEAR(fit.strength / fits[0].strength, 1.0, 0.35);
-        EXPECT_LT(fit.meanDegrees, 4.5);
+        EXPECT_NEAR(fit.strength / fits[0].strength, 1.0, 0.1);
+        EXPECT_LT(fit.meanDegrees, 3.4);
     }
 }
 

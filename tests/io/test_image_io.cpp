@@ -131,7 +131,7 @@ TEST(ImageIo, JpegIsReadWithinItsLossAndSharedJpegAssetsDecode) {
     int worst = 0;
     for (std::size_t i = 0; i < back.pixels.size(); ++i)
         worst = std::max(worst, std::abs(int(back.pixels[i]) - int(smooth.pixels[i])));
-    EXPECT_LE(worst, 12);
+    EXPECT_LE(worst, 3); // measured 1 (libjpeg's default quality on a smooth ramp)
     EXPECT_EQ(readImageInfo(dir / "s.jpg").formatName, "jpeg");
     ImageInfo chip = readImageInfo(test::sharedAsset("ambientCG_Chip005_1K/Chip005_1K_Displacement.jpg"));
     EXPECT_EQ(chip.width, 1024);
@@ -172,7 +172,8 @@ TEST(ImageIo, PngCompressionLevelIsApplied) {
     writeImage(dir / "small.png", image, small);
     writeImage(dir / "fast2.png", image, fast);
     EXPECT_GT(fs::file_size(dir / "stored.png"), 256u * 256u * 3u); // level 0 stores every byte
-    EXPECT_LT(fs::file_size(dir / "fast.png"), fs::file_size(dir / "stored.png") / 2);
+    // Measured: stored 196998 bytes, level 1 60179 (0.31 of stored), level 9 65651.
+    EXPECT_LT(fs::file_size(dir / "fast.png"), fs::file_size(dir / "stored.png") / 3);
     EXPECT_NE(fs::file_size(dir / "small.png"), fs::file_size(dir / "fast.png"));
     EXPECT_EQ(readImage8(dir / "stored.png").pixels, image.pixels);
     EXPECT_EQ(fs::file_size(dir / "fast.png"), fs::file_size(dir / "fast2.png")); // twin: same level, same file
