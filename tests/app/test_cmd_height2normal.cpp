@@ -198,9 +198,15 @@ TEST(Height2NormalCli, ConvertsTheSharedAmbientCgDisplacementMap) {
     Image8 normal = io::readImage8(dir / "chip.png");
     EXPECT_EQ(normal.width, 1024);
     EXPECT_EQ(normal.channels, 3);
-    long blueSum = 0;
-    for (std::size_t i = 2; i < normal.pixels.size(); i += 3) blueSum += normal.pixels[i];
-    EXPECT_GT(double(blueSum) / (1024.0 * 1024.0), 200.0) << "mostly facing out of the surface";
+    auto meanBlue = [](const Image8& map) {
+        long sum = 0;
+        for (std::size_t i = 2; i < map.pixels.size(); i += 3) sum += map.pixels[i];
+        return double(sum) / double(map.pixels.size() / 3);
+    };
+    EXPECT_GT(meanBlue(normal), 250.0) << "mostly facing out of the surface"; // measured 252.5
+    // Must-fail twin: the same map at --strength 64 tilts far more (measured mean blue 231.8).
+    ASSERT_EQ(h2n(q(displacement) + " " + q(dir / "steep.png") + " --strength 64").code, 0);
+    EXPECT_LT(meanBlue(io::readImage8(dir / "steep.png")), 245.0);
 }
 
 } // namespace

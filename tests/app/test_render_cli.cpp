@@ -17,6 +17,15 @@ std::string wrinkle(const std::string& args) { return wrinkleBinary().string() +
 
 int run(const std::string& args, std::string* output = nullptr) { return runCommand(wrinkle(args), output); }
 
+// The w x h block of `image` with its top-left corner at (x0, y0).
+Image8 crop(const Image8& image, int x0, int y0, int w, int h) {
+    Image8 out(w, h, image.channels);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < image.channels; ++c) out.at(x, y, c) = image.at(x0 + x, y0 + y, c);
+    return out;
+}
+
 } // namespace
 
 TEST(RenderCli, RendersAPngAndSaysWhereItWent) {
@@ -27,7 +36,8 @@ TEST(RenderCli, RendersAPngAndSaysWhereItWent) {
     Image8 image = io::readImage8(dir / "a.png");
     EXPECT_EQ(image.width, 64);
     EXPECT_EQ(image.height, 48);
-    EXPECT_GT(compare::count(compare::foregroundMask(image)), 64 * 48 / 4);
+    // The default sphere's silhouette: measured 1388 pixels (45 % of the image); 5 % either way.
+    EXPECT_NEAR(double(compare::count(compare::foregroundMask(image))), 1388.0, 70.0);
 }
 
 TEST(RenderCli, WritesLinearExrAndAContactSheet) {
@@ -37,8 +47,19 @@ TEST(RenderCli, WritesLinearExrAndAContactSheet) {
     EXPECT_EQ(io::readImageInfo(dir / "a.exr").pixelType, io::PixelType::Float);
     ASSERT_EQ(run("render --all-modes --size 48x48 -o " + (dir / "sheet.png").string(), &out), 0) << out;
     Image8 sheet = io::readImage8(dir / "sheet.png");
-    EXPECT_EQ(sheet.width, 4 * 48);
-    EXPECT_GT(sheet.height, 4 * 48); // at least 5 rows of cells with label strips
+    // 18 cells: flat (unlit, one BRDF), 5 lit modes x 2 BRDFs, 7 debug views; 4 per row, so 5 rows, each a
+    // 48-pixel image under a 19-pixel label strip (11-pixel font + 8).
+    const int cells = 18, columns = 4, rows = 5, strip = 19;
+    EXPECT_EQ(sheet.width, columns * 48);
+    ASSERT_EQ(sheet.height, rows * (strip + 48));
+    // Every cell holds the sphere, measured 1388 pixels in each (the 64x48 render's silhouette: the same
+    // height and field of view); the two slots after the last are empty.
+    for (int i = 0; i < columns * rows; ++i) {
+        Image8 cell = crop(sheet, i % columns * 48, i / columns * (strip + 48) + strip, 48, 48);
+        long long foreground = compare::count(compare::foregroundMask(cell));
+        if (i < cells) EXPECT_NEAR(double(foreground), 1388.0, 70.0) << "cell " << i;
+        else EXPECT_EQ(foreground, 0) << "slot " << i;
+    }
 }
 
 TEST(RenderCli, UsageErrorsExitTwoAndListTheValidChoices) {
@@ -83,6 +104,7 @@ TEST(RenderCli, LavapipeThreadCountDoesNotChangeTheImage) {
     ASSERT_EQ(runCommand(wrinkle(args + (dir / "default.png").string())), 0);
     Image8 one = io::readImage8(dir / "one.png"), many = io::readImage8(dir / "default.png");
     EXPECT_EQ(one.pixels, many.pixels) << "lavapipe with 1 thread and with the default differ";
+    EXPECT_GT(compare::count(compare::foregroundMask(one)), 5000); // not two empty images: measured 5544
 }
 
 TEST(RenderCli, RendersAGltfFileAndExplainsWhatItCannotDo) {
@@ -94,7 +116,8 @@ TEST(RenderCli, RendersAGltfFileAndExplainsWhatItCannotDo) {
                   &out),
               0)
         << out;
-    EXPECT_GT(compare::count(compare::foregroundMask(io::readImage8(dir / "ntt.png"))), 128 * 128 / 5);
+    // Measured 3823 pixels of 16384 (the model is wide and flat, framed by its bounds).
+    EXPECT_GT(compare::count(compare::foregroundMask(io::readImage8(dir / "ntt.png"))), 3600);
     EXPECT_EQ(run("render --scene " + model + " --camera 2 -o " + (dir / "x.png").string(), &out), 2);
     EXPECT_NE(out.find("has 0 cameras"), std::string::npos) << out;
     EXPECT_EQ(run("render --scene " + (dir / "missing.glb").string() + " -o " + (dir / "x.png").string(), &out), 1);
