@@ -204,8 +204,8 @@ double ggxIntegral(float roughness, int cosinePower) {
 
 TEST(Brdf, GgxDistributionIsNormalised) {
     for (float r : {0.3f, 0.5f, 0.9f})
-        EXPECT_NEAR(ggxIntegral(r, 1), 1.0, 2e-3) << r;
-    EXPECT_GT(ggxIntegral(0.5f, 0), 1.1); // twin: without the projection N.H the lobe is not normalised
+        EXPECT_NEAR(ggxIntegral(r, 1), 1.0, 2e-5) << r; // measured 3.2e-6 (r = 0.3), 3e-8 (0.5, 0.9)
+    EXPECT_GT(ggxIntegral(0.5f, 0), 1.1); // twin: without the projection N.H the lobe is not normalised (1.133)
 }
 
 TEST(Brdf, GeometryAndFresnelTermsHaveTheirLimits) {

@@ -196,6 +196,7 @@ TEST(GltfLoader, RegeneratedTangentsAgreeWithTheMirrorTestsSuppliedOnes) {
                 "sign agreement %.4f, %zu split vertices\n",
                 a.matched, a.unmatched, a.meanAngleDegrees, a.maxAngleDegrees, signRate,
                 ours.primitives[0].splitVertices);
+    EXPECT_EQ(a.matched, 2770u); // every vertex compared: the rates below are not of an empty set
     EXPECT_EQ(a.unmatched, 0u);
     EXPECT_EQ(mesh.vertices.size(), onlyMesh(supplied).vertices.size() + ours.primitives[0].splitVertices);
     EXPECT_LT(a.meanAngleDegrees, kMeanAngleBound);
@@ -209,6 +210,7 @@ TEST(GltfLoader, RegeneratedTangentsAgreeWithTheMirrorTestsSuppliedOnes) {
     opengl.uvOrigin = UvOrigin::BottomLeft;
     buildTangentFrames(wrong, opengl);
     Agreement twin = compareTangents(onlyMesh(supplied), wrong);
+    EXPECT_EQ(twin.matched, 2770u);
     const double twinRate = double(twin.signAgree) / double(twin.matched);
     RecordProperty("twin_sign_agreement", std::to_string(twinRate));
     std::printf("must-fail twin (OpenGL uv origin): mean %.3f deg, sign agreement %.4f\n", twin.meanAngleDegrees,

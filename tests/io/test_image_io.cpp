@@ -100,7 +100,7 @@ TEST(ImageIo, SixteenBitPngAndTiffKeepEveryBit) {
         Image8 eight = readImage8(dir / name);
         int lost = 0;
         for (std::size_t i = 0; i < image.pixels.size(); ++i) lost += eight.pixels[i] * 257 != image.pixels[i];
-        EXPECT_GT(lost, 100);
+        EXPECT_GT(lost, 1000); // measured 1075 of the 1080 values
     }
 }
 
