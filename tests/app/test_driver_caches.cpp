@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "compare/metrics.h"
 #include "io/image_io.h"
 #include "support/test_env.h"
 
@@ -38,8 +39,10 @@ TEST(DriverCaches, RendersAt128BitVectorsExitCleanlyAfterA256BitRunFilledMesasCa
     EXPECT_EQ(clean, runs);
     EXPECT_TRUE(std::filesystem::is_directory(dir / "cache" / "wrinkle" / "mesa-lp128"))
         << "the 128-bit runs did not get a shader cache of their own";
-    // Same picture at either width (measured: byte-identical at 256x256).
+    // Same picture at either width (measured: byte-identical at 256x256), and not two empty ones: the torus
+    // covers 32568 pixels (measured), 5 % either way.
     EXPECT_EQ(io::readImage8(dir / "wide.png").pixels, io::readImage8(dir / "narrow0.png").pixels);
+    EXPECT_NEAR(double(compare::count(compare::foregroundMask(io::readImage8(dir / "wide.png")))), 32568.0, 1600.0);
     // The user's own MESA_SHADER_CACHE_DIR is theirs: wrinkle does not replace it.
     ASSERT_EQ(runCommand("MESA_SHADER_CACHE_DIR=" + quoted(dir / "mine") + " XDG_CACHE_HOME=" + quoted(dir / "c2") +
                              " LP_NATIVE_VECTOR_WIDTH=128 " + wrinkleBinary().string() + " " + scene +
