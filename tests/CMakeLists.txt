@@ -44,6 +44,8 @@ if(TARGET wrinkle_gpu_tests)
 endif()
 wrinkle_test_suite(wrinkle_app_tests app wrinkle_app)
 wrinkle_test_suite(wrinkle_normalmap_tests normalmap wrinkle_normalmap wrinkle_io)
+# Image metrics against third-party reference values (FLIP: tests/compare/flip_reference).
+wrinkle_test_suite(wrinkle_compare_tests compare wrinkle_compare wrinkle_io)
 wrinkle_test_suite(wrinkle_viewer_tests viewer wrinkle_io wrinkle_compare)
 
 if(WRINKLE_BUILD_BENCHMARKS)
