@@ -23,6 +23,9 @@ inline constexpr float kFlipDefaultPixelsPerDegree = flipPixelsPerDegree(0.7f, 3
 struct FlipOptions {
     float pixelsPerDegree = kFlipDefaultPixelsPerDegree; // sets the filters' widths in pixels
     int threads = 0;                                     // 0: one per core
+    // false: 4 SIMD lanes even where the CPU has AVX2's 8 (the same operations in the same order: the
+    // same bits; for the test that says so).
+    bool widestSimd = true;
 };
 
 // The FLIP error of `test` against `reference`, both 8-bit sRGB of one size (first three channels; alpha is

@@ -48,6 +48,16 @@ TEST(Flip, EveryBandSplitGivesTheSameMapBitForBit) {
     EXPECT_NE(compare::flipErrorMap(a, b, threads(3)).pixels, one.pixels);
 }
 
+TEST(Flip, FourAndEightLanesGiveTheSameBits) {
+    Image8 a = shapes(203, 131, 0), b = shapes(203, 131, 2);
+    compare::FlipOptions four;
+    four.widestSimd = false;
+    ImageF wide = compare::flipErrorMap(a, b), narrow = compare::flipErrorMap(a, b, four);
+    EXPECT_EQ(wide.pixels, narrow.pixels);
+    if (!__builtin_cpu_supports("avx2"))
+        std::printf("this CPU has no AVX2: both maps took the 4-lane path, so this checked determinism only\n");
+}
+
 TEST(Flip, IsSymmetricAndZeroOnIdenticalImages) {
     Image8 a = randomImage(40, 30, 3, 1), b = randomImage(40, 30, 4, 2);
     EXPECT_EQ(compare::flipErrorMap(a, b).pixels, compare::flipErrorMap(b, a).pixels);

@@ -89,7 +89,7 @@ TEST(FlipReference, MeanAgreesWithNvidiasOnEveryPair) {
         Loaded images = load(p.name);
         compare::FlipStats s = compare::flipStats(compare::flipErrorMap(images.reference, images.test));
         EXPECT_NEAR(s.mean, p.mean, 1e-3) << p.name; // the contract
-        // Measured: 2.9e-6 at most (fragment-unnormalised; the reference sums its mean in float), most
+        // Measured: 3.0e-6 at most (fragment-unnormalised; the reference sums its mean in float), most
         // pairs under 1e-6 (expected.txt keeps 6 decimals).
         EXPECT_NEAR(s.mean, p.mean, 1e-5) << p.name;
         worst = std::max(worst, std::fabs(s.mean - p.mean));
@@ -98,7 +98,7 @@ TEST(FlipReference, MeanAgreesWithNvidiasOnEveryPair) {
     std::printf("largest |mean - reference| over the pairs: %.2g\n", worst);
 }
 
-// Measured: weighted percentiles within 7e-7, min and max within 1.9e-6 (noise).
+// Measured: weighted percentiles within 1.2e-6, min and max within 1.2e-6 (both on noise).
 TEST(FlipReference, PooledValuesAgreeWithTheReferenceTool) {
     for (const auto& p : readExpected()) {
         Loaded images = load(p.name);
@@ -112,7 +112,7 @@ TEST(FlipReference, PooledValuesAgreeWithTheReferenceTool) {
 }
 
 // Four pixels per pair: the worst, the centre, the top-right corner, the 90th-percentile pixel.
-// Measured: 1.3e-6 at most.
+// Measured: 2.3e-6 at most.
 TEST(FlipReference, ErrorMapAgreesAtTheStoredPixels) {
     double worst = 0;
     int checked = 0;
