@@ -5,6 +5,7 @@
 // Checked against NVIDIA's own implementation: tests/compare/flip_reference/README.md.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "compare/metrics.h"
@@ -48,6 +49,9 @@ struct FlipStats {
 
 // Pools the pixels `mask` keeps (empty: all). Throws wrinkle::Error when the mask's size does not match.
 FlipStats flipStats(const ImageF& errorMap, const Mask& mask = {});
+
+// One line: "flip 0.0123 (weighted median 0.0456, quartiles 0.0100-0.0800, max 0.3012 at 41,7)".
+std::string describe(const FlipStats& stats);
 
 // The reference tool's weighted percentile of `values` (any order) for `share` in [0, 1]; 0 when empty
 // or when every value is 0.

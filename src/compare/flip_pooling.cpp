@@ -3,6 +3,7 @@
 // Ray Tracing Gems II, 2021).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "compare/flip.h"
@@ -56,6 +57,13 @@ FlipStats flipStats(const ImageF& errorMap, const Mask& mask) {
     stats.weightedMedian = weightedPercentileOfSorted(pooled, sum, 0.5);
     stats.weightedQuartile3 = weightedPercentileOfSorted(pooled, sum, 0.75);
     return stats;
+}
+
+std::string describe(const FlipStats& s) {
+    char line[160];
+    std::snprintf(line, sizeof line, "flip %.4f (weighted median %.4f, quartiles %.4f-%.4f, max %.4f at %d,%d)", s.mean,
+                  s.weightedMedian, s.weightedQuartile1, s.weightedQuartile3, s.max, s.maxX, s.maxY);
+    return line;
 }
 
 Image8 flipMagma(const ImageF& errorMap) {
