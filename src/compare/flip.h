@@ -36,6 +36,8 @@ ImageF flipErrorMap(const Image8& reference, const Image8& test, const FlipOptio
 
 // An error map pooled as the reference tool pools it (its "-txt" report).
 struct FlipStats {
+    // Summed in double. The reference tool sums in float, which drifts on large maps: for one 1024² pair
+    // its mean was 0.062004 where its own map's is 0.062042 (ours: 0.062042); on 256² and less, 3e-6.
     double mean = 0.0;
     // Error-weighted percentiles: the error value at which the running sum of the sorted errors first
     // exceeds that share of their total, so a few large errors count for more than many tiny ones.

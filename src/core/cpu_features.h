@@ -1,5 +1,5 @@
 // Which optional x86 instruction sets this CPU has, for the few loops that carry an AVX2 path next to
-// their baseline one (tangent frames, the height -> normal table). Internal to core.
+// their baseline one (tangent frames, the height -> normal table, compare's FLIP).
 #pragma once
 
 #if defined(__x86_64__) && defined(__GNUC__)

@@ -1,4 +1,4 @@
-// SIMD lanes for the tangent builder's passes (internal to core): GCC/Clang vector types of W floats,
+// SIMD lanes for the tangent builder's passes and compare's FLIP: GCC/Clang vector types of W floats,
 // W = 4 (baseline SSE2, or any target) or 8 (AVX2), and the few shuffles the passes need.
 // Code written on them compiles for every width; the passes instantiate it inside functions compiled
 // for the wider targets and pick one at run time. Everything here is always_inline, so no out-of-line

@@ -3,7 +3,9 @@
 
 Run by hand, never by the build or the tests (README.md in this folder says how and with which versions):
 
-    python3 -m venv /tmp/flipref && /tmp/flipref/bin/pip install flip-evaluator==1.7 numpy pillow matplotlib
+    python3 -m venv /tmp/flipref
+    /tmp/flipref/bin/pip install flip-evaluator==1.7 numpy==2.4.6 pillow==13.0.0 matplotlib==3.11.2
+    source scripts/env.sh
     /tmp/flipref/bin/python tests/compare/flip_reference/make_reference.py build/ci/wrinkle
 
 It renders the wrinkle pairs with the wrinkle binary given, draws the synthetic pairs with a fixed seed,
@@ -22,11 +24,10 @@ from PIL import Image
 import flip_evaluator as flip
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-GOLDEN = os.path.join(HERE, "..", "..", "golden")
+FLIP_TOOL = os.path.join(os.path.dirname(sys.executable), "flip")  # installed beside the venv's python
 
-# name: (reference file, test file, how the test was made)
+# name: (`wrinkle render` arguments of the reference, what the test's render adds to them)
 RENDERS = {
-    # (render arguments of the reference; the test adds these arguments)
     "fragment-unnormalised": ("--scene sphere --mode fragment --brdf blinn-phong --size 128x128",
                               "--variant no-fragment-normalize"),
     "vertex-vs-fragment": ("--scene sphere --mode fragment --brdf blinn-phong --size 128x128",
@@ -96,7 +97,7 @@ def synthetic(rng):
 def pooled(reference, test, ppd):
     """The reference tool's -txt report: mean, weighted median and quartiles, min, max."""
     with tempfile.TemporaryDirectory() as out:
-        subprocess.run(["flip", "-r", reference, "-t", test, "-ppd", repr(ppd), "-d", out, "-b", "pair", "-txt",
+        subprocess.run([FLIP_TOOL, "-r", reference, "-t", test, "-ppd", repr(ppd), "-d", out, "-b", "pair", "-txt",
                         "-v", "0"], check=True, stdout=subprocess.DEVNULL)
         text = open(os.path.join(out, "pair.txt")).read()
     values = {}
@@ -153,7 +154,7 @@ def main():
             lines.append("spot %s %d %d %.6f" % (name, x, y, e))
     # The magma picture the tool writes for one pair, to compare ours with pixel by pixel.
     with tempfile.TemporaryDirectory() as out:
-        subprocess.run(["flip", "-r", os.path.join(HERE, "edge-shift.ref.png"), "-t",
+        subprocess.run([FLIP_TOOL, "-r", os.path.join(HERE, "edge-shift.ref.png"), "-t",
                         os.path.join(HERE, "edge-shift.test.png"), "-d", out, "-b", "magma", "-v", "0"], check=True, stdout=subprocess.DEVNULL)
         shutil.move(os.path.join(out, "magma.png"), os.path.join(HERE, "edge-shift.flip-magma.png"))
     open(os.path.join(HERE, "expected.txt"), "w").write("\n".join(lines) + "\n")
