@@ -1,11 +1,5 @@
 // `wrinkle compare EXPECTED ACTUAL`: the metrics (pixel differences, SSIM, NVIDIA's FLIP), pass/fail against
 // thresholds, and pictures of the difference.
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <string>
-#include <vector>
-
 #include "app/args.h"
 #include "app/commands.h"
 #include "compare/diff_images.h"
@@ -14,10 +8,18 @@
 #include "core/error.h"
 #include "io/image_io.h"
 
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
 namespace wrinkle::app {
 
 namespace {
-constexpr const char* kCompareHelp = R"(usage: wrinkle compare EXPECTED ACTUAL [thresholds] [--diff FILE] [--strip FILE] [--flip-map FILE] [--json]
+constexpr const char* kCompareHelp =
+    R"(usage: wrinkle compare EXPECTED ACTUAL [thresholds] [--diff FILE] [--strip FILE] [--flip-map FILE]
+                       [--json]
 
 Compares two images of one size (RGB channels, in 8-bit steps). Exit 0: within every threshold given;
 1: over a threshold; 2: an error (unreadable file, different sizes, bad flag, an output not written).
@@ -30,7 +32,7 @@ thresholds (each optional; default: --max-mean 1):
   --min-ssim S        mean SSIM of the luma (8x8 windows), in [0, 1]
   --max-over S        share in [0, 1] of pixels differing by more than --threshold (default 1)
   --max-flip F        mean FLIP error in [0, 1] (NVIDIA's LDR-FLIP: how different the images look to a
-                      viewer flipping between them; 0 = identical. EXPECTED is FLIP's reference image)
+                      viewer flipping between them; 0 = identical; symmetric in the two images)
   --mask KIND         none (default), foreground (what either image drew over its corner colour),
                       interior (foreground less a 1-pixel silhouette edge); FLIP is pooled over it too
 FLIP:
@@ -64,7 +66,8 @@ Inputs readPair(const std::string& expectedPath, const std::string& actualPath) 
 compare::Mask maskOf(const std::string& kind, const Inputs& in) {
     if (kind == "foreground") {
         auto a = compare::foregroundMask(in.expected), b = compare::foregroundMask(in.actual);
-        for (std::size_t i = 0; i < a.size(); ++i) a[i] = a[i] || b[i];
+        for (std::size_t i = 0; i < a.size(); ++i)
+            a[i] = a[i] || b[i];
         return a;
     }
     if (kind == "interior") return compare::interiorMask(in.expected, in.actual, 1);
@@ -87,7 +90,8 @@ std::vector<std::string> failedThresholds(const Args& args, const Results& r) {
         }
     };
     bool anyGiven = false;
-    for (const char* name : {"max-mean", "max-abs", "max-rmse", "min-psnr", "min-ssim", "max-over", "max-flip"})
+    for (const char* name :
+         {"max-mean", "max-abs", "max-rmse", "min-psnr", "min-ssim", "max-over", "max-flip"})
         anyGiven |= args.has(name);
     if (!anyGiven && r.pixels.meanAbs > 1.0)
         failures.push_back("max-mean " + std::to_string(r.pixels.meanAbs) + " vs 1 (default)");
@@ -112,27 +116,31 @@ std::string jsonNumber(double v, int decimals) {
 void printJson(const Results& r, bool pass) {
     const compare::Metrics& m = r.pixels;
     const compare::FlipStats& f = r.flip;
-    std::printf("{\"pass\": %s, \"mean_abs\": %s, \"max_abs\": %s, \"rmse\": %s, \"psnr\": %s, \"ssim\": %s, "
-                "\"over_threshold\": %s, \"pixels\": %lld, \"worst\": [%d, %d], "
-                "\"flip\": {\"mean\": %s, \"weighted_median\": %s, \"weighted_quartile1\": %s, "
-                "\"weighted_quartile3\": %s, \"max\": %s, \"max_at\": [%d, %d], \"pixels_per_degree\": %s}}\n",
-                pass ? "true" : "false", jsonNumber(m.meanAbs, 6).c_str(), jsonNumber(m.maxAbs, 0).c_str(),
-                jsonNumber(m.rmse, 6).c_str(), jsonNumber(m.psnr, 4).c_str(), jsonNumber(m.ssim, 6).c_str(),
-                jsonNumber(m.overThreshold, 6).c_str(), m.pixels, m.worstX, m.worstY, jsonNumber(f.mean, 6).c_str(),
-                jsonNumber(f.weightedMedian, 6).c_str(), jsonNumber(f.weightedQuartile1, 6).c_str(),
-                jsonNumber(f.weightedQuartile3, 6).c_str(), jsonNumber(f.max, 6).c_str(), f.maxX, f.maxY,
-                jsonNumber(r.pixelsPerDegree, 4).c_str());
+    std::printf(
+        "{\"pass\": %s, \"mean_abs\": %s, \"max_abs\": %s, \"rmse\": %s, \"psnr\": %s, \"ssim\": %s, "
+        "\"over_threshold\": %s, \"pixels\": %lld, \"worst\": [%d, %d], "
+        "\"flip\": {\"mean\": %s, \"weighted_median\": %s, \"weighted_quartile1\": %s, "
+        "\"weighted_quartile3\": %s, \"max\": %s, \"max_at\": [%d, %d], \"pixels_per_degree\": %s}}\n",
+        pass ? "true" : "false", jsonNumber(m.meanAbs, 6).c_str(), jsonNumber(m.maxAbs, 0).c_str(),
+        jsonNumber(m.rmse, 6).c_str(), jsonNumber(m.psnr, 4).c_str(), jsonNumber(m.ssim, 6).c_str(),
+        jsonNumber(m.overThreshold, 6).c_str(), m.pixels, m.worstX, m.worstY, jsonNumber(f.mean, 6).c_str(),
+        jsonNumber(f.weightedMedian, 6).c_str(), jsonNumber(f.weightedQuartile1, 6).c_str(),
+        jsonNumber(f.weightedQuartile3, 6).c_str(), jsonNumber(f.max, 6).c_str(), f.maxX, f.maxY,
+        jsonNumber(r.pixelsPerDegree, 4).c_str());
 }
 
 void writeOutputs(const Args& args, const Inputs& in, const ImageF& flipMap) {
     if (args.has("diff") || args.has("strip")) {
         Image8 heat = compare::heatMap(in.expected, in.actual, args.getFloat("diff-scale", 32.0f));
         if (auto path = args.get("diff")) io::writeImage(*path, heat);
-        if (auto path = args.get("strip")) io::writeImage(*path, compare::sideBySide(in.expected, in.actual, heat));
+        if (auto path = args.get("strip"))
+            io::writeImage(*path, compare::sideBySide(in.expected, in.actual, heat));
     }
     if (auto path = args.get("flip-map")) {
-        if (std::filesystem::path(*path).extension() == ".exr") io::writeImage(*path, flipMap);
-        else io::writeImage(*path, compare::flipMagma(flipMap));
+        if (std::filesystem::path(*path).extension() == ".exr")
+            io::writeImage(*path, flipMap);
+        else
+            io::writeImage(*path, compare::flipMagma(flipMap));
     }
 }
 } // namespace
@@ -143,8 +151,8 @@ int runCompare(const std::vector<std::string>& argv) {
         return 0;
     }
     Args args(argv, {"json"},
-              {"max-mean", "max-abs", "max-rmse", "min-psnr", "min-ssim", "max-over", "max-flip", "threshold", "mask",
-               "diff", "diff-scale", "strip", "flip-map", "flip-ppd"});
+              {"max-mean", "max-abs", "max-rmse", "min-psnr", "min-ssim", "max-over", "max-flip", "threshold",
+               "mask", "diff", "diff-scale", "strip", "flip-map", "flip-ppd"});
     if (args.positionals().size() != 2) throw UsageError("expected two images: EXPECTED ACTUAL (see --help)");
     std::string maskKind = args.getChoice("mask", "none", {"none", "foreground", "interior"});
     double threshold = args.getFloat("threshold", 1.0f);
@@ -164,9 +172,10 @@ int runCompare(const std::vector<std::string>& argv) {
         if (args.flag("json")) {
             printJson(r, failures.empty());
         } else {
-            std::printf("%s: %s; %s\n", failures.empty() ? "pass" : "FAIL", compare::describe(r.pixels).c_str(),
-                        compare::describe(r.flip).c_str());
-            for (const auto& f : failures) std::printf("  over threshold: %s\n", f.c_str());
+            std::printf("%s: %s; %s\n", failures.empty() ? "pass" : "FAIL",
+                        compare::describe(r.pixels).c_str(), compare::describe(r.flip).c_str());
+            for (const auto& f : failures)
+                std::printf("  over threshold: %s\n", f.c_str());
         }
         return failures.empty() ? 0 : 1;
     } catch (const Error& e) {

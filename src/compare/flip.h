@@ -5,11 +5,11 @@
 // Checked against NVIDIA's own implementation: tests/compare/flip_reference/README.md.
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include "compare/metrics.h"
 #include "core/image.h"
+
+#include <string>
+#include <vector>
 
 namespace wrinkle::compare {
 

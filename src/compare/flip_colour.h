@@ -5,9 +5,9 @@
 // step works on one float or on W lanes (compare/flip_math.h). Internal to compare (flip.cpp).
 #pragma once
 
-#include <cmath>
-
 #include "compare/flip_math.h"
+
+#include <cmath>
 
 namespace wrinkle::compare::flip {
 
@@ -21,13 +21,18 @@ using Colour = Triple<float>;
 inline constexpr Colour kD65{0.950428545f, 1.000000000f, 1.088900371f};
 inline constexpr Colour kInverseD65{1.052156925f, 1.000000000f, 0.918357670f};
 
-inline float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+inline float srgbToLinear(float c) {
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
 
 template <typename T>
 WRINKLE_LANE_INLINE Triple<T> linearRgbToXyz(Triple<T> c) { // sRGB primaries, D65
-    return {(10135552.0f / 24577794.0f) * c.x + (8788810.0f / 24577794.0f) * c.y + (4435075.0f / 24577794.0f) * c.z,
-            (2613072.0f / 12288897.0f) * c.x + (8788810.0f / 12288897.0f) * c.y + (887015.0f / 12288897.0f) * c.z,
-            (1425312.0f / 73733382.0f) * c.x + (8788810.0f / 73733382.0f) * c.y + (70074185.0f / 73733382.0f) * c.z};
+    return {(10135552.0f / 24577794.0f) * c.x + (8788810.0f / 24577794.0f) * c.y +
+                (4435075.0f / 24577794.0f) * c.z,
+            (2613072.0f / 12288897.0f) * c.x + (8788810.0f / 12288897.0f) * c.y +
+                (887015.0f / 12288897.0f) * c.z,
+            (1425312.0f / 73733382.0f) * c.x + (8788810.0f / 73733382.0f) * c.y +
+                (70074185.0f / 73733382.0f) * c.z};
 }
 
 template <typename T>

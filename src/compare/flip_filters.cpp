@@ -2,10 +2,10 @@
 // reference computes them, so that the two agree to float rounding.
 #include "compare/flip_filters.h"
 
+#include "compare/flip_colour.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "compare/flip_colour.h"
 
 namespace wrinkle::compare::flip {
 
@@ -23,15 +23,18 @@ constexpr CsfGaussian kBlueYellow1{34.1f, 0.04f}, kBlueYellow2{13.5f, 0.025f};
 
 void normalise(Taps& taps, float sum) {
     if (sum != 0.0f)
-        for (float& t : taps) t /= sum;
+        for (float& t : taps)
+            t /= sum;
 }
 
 // Scales the positive taps to sum to 1 and the negative ones to sum to -1, as a derivative filter should
 // on a ramp; a filter with no taps of one sign (a kernel one tap wide) keeps zeros.
 void normaliseDerivative(Taps& taps) {
     float positive = 0, negative = 0;
-    for (float t : taps) (t > 0.0f ? positive : negative) += std::fabs(t);
-    for (float& t : taps) t = t > 0.0f ? t / positive : (negative > 0.0f ? t / negative : 0.0f);
+    for (float t : taps)
+        (t > 0.0f ? positive : negative) += std::fabs(t);
+    for (float& t : taps)
+        t = t > 0.0f ? t / positive : (negative > 0.0f ? t / negative : 0.0f);
 }
 
 // A sum of two 2-D Gaussians is not separable, but each term is: the blue-yellow filter runs as two 1-D
@@ -45,7 +48,9 @@ void setSpatialKernels(Kernels& k, float ppd) {
     float sumY = 0, sumCx = 0, sumCz1 = 0, sumCz2 = 0;
     for (int i = -k.spatialRadius; i <= k.spatialRadius; ++i) {
         const float x = float(i) * degreesPerPixel, x2 = x * x;
-        auto gaussian = [&](CsfGaussian g) { return g.a * std::sqrt(kPi / g.b) * std::exp(-piSquared * x2 / g.b); };
+        auto gaussian = [&](CsfGaussian g) {
+            return g.a * std::sqrt(kPi / g.b) * std::exp(-piSquared * x2 / g.b);
+        };
         auto factor = [&](CsfGaussian g) {
             return std::sqrt(g.a * std::sqrt(kPi / g.b)) * std::exp(-piSquared * x2 / g.b);
         };
@@ -59,8 +64,10 @@ void setSpatialKernels(Kernels& k, float ppd) {
     normalise(k.achromatic, sumY);
     normalise(k.redGreen, sumCx);
     const float blueYellowScale = 1.0f / std::sqrt(sumCz1 * sumCz1 + sumCz2 * sumCz2);
-    for (float& t : k.blueYellow1) t *= blueYellowScale;
-    for (float& t : k.blueYellow2) t *= blueYellowScale;
+    for (float& t : k.blueYellow1)
+        t *= blueYellowScale;
+    for (float& t : k.blueYellow2)
+        t *= blueYellowScale;
 }
 
 // Edges are found by the first derivative of a Gaussian, points by the second, both of standard deviation

@@ -4,12 +4,12 @@
 // lane-wise operations that code needs. Internal to compare.
 #pragma once
 
+#include "core/simd_lanes.h"
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
-
-#include "core/simd_lanes.h"
 
 namespace wrinkle::compare::flip {
 
@@ -19,46 +19,63 @@ using IntOf = std::conditional_t<std::is_same_v<T, float>, std::int32_t, decltyp
 
 template <typename T, typename Mask>
 WRINKLE_LANE_INLINE T choose(Mask mask, T yes, T no) {
-    if constexpr (std::is_same_v<T, float>) return mask ? yes : no;
-    else return lanes::select(mask, yes, no);
+    if constexpr (std::is_same_v<T, float>)
+        return mask ? yes : no;
+    else
+        return lanes::select(mask, yes, no);
 }
 template <typename T>
-WRINKLE_LANE_INLINE T larger(T a, T b) { return choose(a > b, a, b); }
+WRINKLE_LANE_INLINE T larger(T a, T b) {
+    return choose(a > b, a, b);
+}
 template <typename T>
-WRINKLE_LANE_INLINE T clamp01(T v) { return choose(v < 0.0f, T{}, choose(v > 1.0f, T{} + 1.0f, v)); }
+WRINKLE_LANE_INLINE T clamp01(T v) {
+    return choose(v < 0.0f, T{}, choose(v > 1.0f, T{} + 1.0f, v));
+}
 template <typename T>
 WRINKLE_LANE_INLINE T magnitude(T v) {
-    if constexpr (std::is_same_v<T, float>) return std::fabs(v);
-    else return lanes::absolute(v);
+    if constexpr (std::is_same_v<T, float>)
+        return std::fabs(v);
+    else
+        return lanes::absolute(v);
 }
 template <typename T>
 WRINKLE_LANE_INLINE T squareRoot(T v) {
     if constexpr (std::is_same_v<T, float>) {
         return std::sqrt(v);
     } else {
-        for (int i = 0; i < int(sizeof(T) / sizeof(float)); ++i) v[i] = std::sqrt(v[i]); // one vsqrtps
+        for (int i = 0; i < int(sizeof(T) / sizeof(float)); ++i)
+            v[i] = std::sqrt(v[i]); // one vsqrtps
         return v;
     }
 }
 template <typename T>
 WRINKLE_LANE_INLINE IntOf<T> bitsOf(T v) {
-    if constexpr (std::is_same_v<T, float>) return std::bit_cast<std::int32_t>(v);
-    else return IntOf<T>(v);
+    if constexpr (std::is_same_v<T, float>)
+        return std::bit_cast<std::int32_t>(v);
+    else
+        return IntOf<T>(v);
 }
 template <typename T>
 WRINKLE_LANE_INLINE T fromBits(IntOf<T> bits) {
-    if constexpr (std::is_same_v<T, float>) return std::bit_cast<float>(bits);
-    else return T(bits);
+    if constexpr (std::is_same_v<T, float>)
+        return std::bit_cast<float>(bits);
+    else
+        return T(bits);
 }
 template <typename T>
 WRINKLE_LANE_INLINE IntOf<T> truncated(T v) { // toward zero, as a float-to-int conversion does
-    if constexpr (std::is_same_v<T, float>) return std::int32_t(v);
-    else return __builtin_convertvector(v, IntOf<T>);
+    if constexpr (std::is_same_v<T, float>)
+        return std::int32_t(v);
+    else
+        return __builtin_convertvector(v, IntOf<T>);
 }
 template <typename T>
 WRINKLE_LANE_INLINE T toFloat(IntOf<T> v) {
-    if constexpr (std::is_same_v<T, float>) return float(v);
-    else return __builtin_convertvector(v, T);
+    if constexpr (std::is_same_v<T, float>)
+        return float(v);
+    else
+        return __builtin_convertvector(v, T);
 }
 
 // x^(1/3) for x >= 0 (FLIP takes it of XYZ over white above (6/29)^3): a guess from the bits (a third of
@@ -67,7 +84,8 @@ WRINKLE_LANE_INLINE T toFloat(IntOf<T> v) {
 template <typename T>
 WRINKLE_LANE_INLINE T cubeRoot(T x) {
     T y = fromBits<T>(truncated(toFloat<T>(bitsOf(x)) * (1.0f / 3.0f)) + 709921077);
-    for (int i = 0; i < 3; ++i) y = (2.0f / 3.0f) * y + (1.0f / 3.0f) * x / (y * y);
+    for (int i = 0; i < 3; ++i)
+        y = (2.0f / 3.0f) * y + (1.0f / 3.0f) * x / (y * y);
     return y;
 }
 
@@ -93,7 +111,10 @@ WRINKLE_LANE_INLINE T exp2Bounded(T x) {
     const IntOf<T> n = truncated(x + choose(x >= 0.0f, T{} + 0.5f, T{} - 0.5f)); // nearest
     const T g = (x - toFloat<T>(n)) * 0.693147180559945309f;
     const T p =
-        1.0f + g * (1.0f + g * (1.0f / 2 + g * (1.0f / 6 + g * (1.0f / 24 + g * (1.0f / 120 + g * (1.0f / 720 + g * (1.0f / 5040)))))));
+        1.0f +
+        g * (1.0f +
+             g * (1.0f / 2 + g * (1.0f / 6 + g * (1.0f / 24 +
+                                                  g * (1.0f / 120 + g * (1.0f / 720 + g * (1.0f / 5040)))))));
     return fromBits<T>(bitsOf(p) + n * (1 << 23));
 }
 

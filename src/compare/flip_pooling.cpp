@@ -1,14 +1,14 @@
 // A FLIP error map pooled into numbers and painted as a picture, as NVIDIA's FLIP tool does (its "-txt"
 // report and its magma PNG; Andersson et al., "Visualizing and Communicating Errors in Rendered Images",
 // Ray Tracing Gems II, 2021).
+#include "compare/flip.h"
+#include "compare/magma.h"
+#include "core/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
-
-#include "compare/flip.h"
-#include "compare/magma.h"
-#include "core/error.h"
 
 namespace wrinkle::compare {
 
@@ -27,13 +27,15 @@ double weightedPercentileOfSorted(const std::vector<float>& sorted, double total
 double flipWeightedPercentile(std::vector<float> values, double share) {
     std::sort(values.begin(), values.end());
     double total = 0.0;
-    for (float v : values) total += v;
+    for (float v : values)
+        total += v;
     return weightedPercentileOfSorted(values, total, share);
 }
 
 FlipStats flipStats(const ImageF& errorMap, const Mask& mask) {
     const std::size_t count = std::size_t(errorMap.width) * std::size_t(errorMap.height);
-    if (errorMap.channels != 1 || errorMap.pixels.size() != count) throw Error("FLIP: an error map has one channel");
+    if (errorMap.channels != 1 || errorMap.pixels.size() != count)
+        throw Error("FLIP: an error map has one channel");
     if (!mask.empty() && mask.size() != count) throw Error("FLIP: mask size does not match the error map");
     FlipStats stats;
     std::vector<float> pooled;
@@ -61,7 +63,8 @@ FlipStats flipStats(const ImageF& errorMap, const Mask& mask) {
 
 std::string describe(const FlipStats& s) {
     char line[160];
-    std::snprintf(line, sizeof line, "flip %.4f (weighted median %.4f, quartiles %.4f-%.4f, max %.4f at %d,%d)", s.mean,
+    std::snprintf(line, sizeof line,
+                  "flip %.4f (weighted median %.4f, quartiles %.4f-%.4f, max %.4f at %d,%d)", s.mean,
                   s.weightedMedian, s.weightedQuartile1, s.weightedQuartile3, s.max, s.maxX, s.maxY);
     return line;
 }

@@ -1,16 +1,14 @@
 // `wrinkle compare` as a user runs it, without a GPU: its JSON (PSNR of identical images, FLIP), the
 // --max-flip threshold, --flip-map in both forms, and bad FLIP arguments.
-#include <gtest/gtest.h>
-
-#include <filesystem>
-#include <random>
-#include <string>
-
-#include <nlohmann/json.hpp>
-
 #include "compare/flip.h"
 #include "io/image_io.h"
 #include "support/test_env.h"
+
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
 
 namespace wrinkle {
 namespace {
@@ -18,13 +16,18 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-test::CliRun compareCli(const std::string& arguments) { return test::runWrinkle("compare " + arguments); }
-std::string q(const fs::path& p) { return test::quoted(p); }
+test::CliRun compareCli(const std::string& arguments) {
+    return test::runWrinkle("compare " + arguments);
+}
+std::string q(const fs::path& p) {
+    return test::quoted(p);
+}
 
 Image8 randomImage(int w, int h, unsigned seed) {
     std::mt19937 rng(seed);
     Image8 image(w, h, 3);
-    for (auto& v : image.pixels) v = std::uint8_t(rng() & 0xff);
+    for (auto& v : image.pixels)
+        v = std::uint8_t(rng() & 0xff);
     return image;
 }
 
@@ -50,14 +53,16 @@ TEST(CompareCli, IdenticalImagesGiveANullPsnrInJsonAndInfInTheLine) {
     Image8 b = randomImage(24, 16, 1);
     b.at(3, 4, 1) = std::uint8_t(b.at(3, 4, 1) > 127 ? b.at(3, 4, 1) - 40 : b.at(3, 4, 1) + 40);
     io::writeImage(dir / "b.png", b);
-    Json differ = Json::parse(compareCli(q(dir / "a.png") + " " + q(dir / "b.png") + " --json --max-abs 255").output);
+    Json differ =
+        Json::parse(compareCli(q(dir / "a.png") + " " + q(dir / "b.png") + " --json --max-abs 255").output);
     ASSERT_TRUE(differ["psnr"].is_number());
     EXPECT_NEAR(differ["psnr"].get<double>(), 46.70, 0.01);
 }
 
 TEST(CompareCli, FlipInTheLineAndTheJsonIsTheLibrarysAndTheReferences) {
     const fs::path ref = referencePair("edge-shift", "ref"), test = referencePair("edge-shift", "test");
-    compare::FlipStats library = compare::flipStats(compare::flipErrorMap(io::readImage8(ref), io::readImage8(test)));
+    compare::FlipStats library =
+        compare::flipStats(compare::flipErrorMap(io::readImage8(ref), io::readImage8(test)));
     test::CliRun json = compareCli(q(ref) + " " + q(test) + " --json");
     ASSERT_EQ(json.code, 1) << json.output; // over the default --max-mean 1 (1.07)
     Json flip = Json::parse(json.output)["flip"];
@@ -72,29 +77,37 @@ TEST(CompareCli, FlipInTheLineAndTheJsonIsTheLibrarysAndTheReferences) {
 
 // The edge-shift pair's mean FLIP is 0.029402: a bound above passes, one below fails and says why.
 TEST(CompareCli, MaxFlipPassesAboveAndFailsBelowTheMeasuredMean) {
-    const std::string pair = q(referencePair("edge-shift", "ref")) + " " + q(referencePair("edge-shift", "test"));
+    const std::string pair =
+        q(referencePair("edge-shift", "ref")) + " " + q(referencePair("edge-shift", "test"));
     test::CliRun pass = compareCli(pair + " --max-flip 0.0295");
     EXPECT_EQ(pass.code, 0) << pass.output;
     test::CliRun fail = compareCli(pair + " --max-flip 0.0293");
     EXPECT_EQ(fail.code, 1) << fail.output;
-    EXPECT_NE(fail.output.find("over threshold: max-flip 0.029402 vs 0.0293"), std::string::npos) << fail.output;
+    EXPECT_NE(fail.output.find("over threshold: max-flip 0.029402 vs 0.0293"), std::string::npos)
+        << fail.output;
     // --max-flip alone replaces the default --max-mean 1, which this pair's 1.07 would fail.
     EXPECT_EQ(fail.output.find("max-mean"), std::string::npos) << fail.output;
 }
 
 TEST(CompareCli, FlipMapIsTheMagmaPictureOrTheFloatErrors) {
     auto dir = test::outputDir("CompareCliFlipMap");
-    const fs::path ref = referencePair("torus-flip-green", "ref"), test = referencePair("torus-flip-green", "test");
+    const fs::path ref = referencePair("torus-flip-green", "ref"),
+                   test = referencePair("torus-flip-green", "test");
     const ImageF map = compare::flipErrorMap(io::readImage8(ref), io::readImage8(test));
-    test::CliRun run = compareCli(q(ref) + " " + q(test) + " --flip-map " + q(dir / "flip.png") + " --max-flip 1");
+    test::CliRun run =
+        compareCli(q(ref) + " " + q(test) + " --flip-map " + q(dir / "flip.png") + " --max-flip 1");
     ASSERT_EQ(run.code, 0) << run.output;
     EXPECT_EQ(io::readImage8(dir / "flip.png").pixels, compare::flipMagma(map).pixels);
-    ASSERT_EQ(compareCli(q(ref) + " " + q(test) + " --flip-map " + q(dir / "flip.exr") + " --max-flip 1").code, 0);
+    ASSERT_EQ(
+        compareCli(q(ref) + " " + q(test) + " --flip-map " + q(dir / "flip.exr") + " --max-flip 1").code, 0);
     ImageF values = io::readImageFloat(dir / "flip.exr");
     ASSERT_EQ(values.channels, 1);
     EXPECT_EQ(values.pixels, map.pixels);
     // Twin: another observer's map differs (the flag reaches the computation).
-    ASSERT_EQ(compareCli(q(ref) + " " + q(test) + " --flip-ppd 33.5 --flip-map " + q(dir / "far.exr") + " --max-flip 1").code, 0);
+    ASSERT_EQ(compareCli(q(ref) + " " + q(test) + " --flip-ppd 33.5 --flip-map " + q(dir / "far.exr") +
+                         " --max-flip 1")
+                  .code,
+              0);
     EXPECT_NE(io::readImageFloat(dir / "far.exr").pixels, map.pixels);
 }
 
@@ -112,7 +125,8 @@ TEST(CompareCli, BadFlipArgumentsAndAnUnwritableMapExitTwoWithOneLine) {
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find("taken.png"), std::string::npos) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
-    EXPECT_EQ(test::filesIn(dir), (std::vector<std::string>{"a.png", "taken.png"})) << "no temporary file left";
+    EXPECT_EQ(test::filesIn(dir), (std::vector<std::string>{"a.png", "taken.png"}))
+        << "no temporary file left";
 }
 
 } // namespace

@@ -1,13 +1,12 @@
 // LDR-FLIP (compare/flip.h) on a 512² and a 1024² pair, against its peer measured in the same run: the pixel
 // metrics of compare/metrics.h (mean, max, RMSE, PSNR, SSIM) on the same images, what every golden case
 // already pays.
-#include <benchmark/benchmark.h>
-
-#include <cstdint>
-#include <map>
-
 #include "compare/flip.h"
 #include "compare/metrics.h"
+
+#include <benchmark/benchmark.h>
+#include <cstdint>
+#include <map>
 
 namespace {
 
@@ -54,11 +53,13 @@ void BM_Flip(benchmark::State& state) {
     perPixel(state, side);
 }
 
-void BM_FlipWithStats(benchmark::State& state) { // what `wrinkle compare` does: map, then mean and percentiles
+void BM_FlipWithStats(
+    benchmark::State& state) { // what `wrinkle compare` does: map, then mean and percentiles
     const int side = int(state.range(0));
     const Pair& p = pair(side);
     for (auto _ : state) {
-        wrinkle::compare::FlipStats stats = wrinkle::compare::flipStats(wrinkle::compare::flipErrorMap(p.reference, p.test));
+        wrinkle::compare::FlipStats stats =
+            wrinkle::compare::flipStats(wrinkle::compare::flipErrorMap(p.reference, p.test));
         benchmark::DoNotOptimize(stats.mean);
     }
     perPixel(state, side);
@@ -77,6 +78,12 @@ void BM_PixelMetricsPeer(benchmark::State& state) {
 } // namespace
 
 // (side, threads): 0 threads = one per core.
-BENCHMARK(BM_Flip)->Args({512, 0})->Args({512, 1})->Args({1024, 0})->Args({1024, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Flip)
+    ->Args({512, 0})
+    ->Args({512, 1})
+    ->Args({1024, 0})
+    ->Args({1024, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_FlipWithStats)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PixelMetricsPeer)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();

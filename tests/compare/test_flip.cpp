@@ -1,14 +1,13 @@
 // compare/flip.h beyond the reference values: bands and threads, bad input, pooling and the magma picture.
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <random>
-#include <string>
-#include <vector>
-
 #include "compare/flip.h"
 #include "compare/magma.h"
 #include "support/test_env.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <random>
+#include <string>
+#include <vector>
 
 namespace wrinkle {
 namespace {
@@ -16,7 +15,8 @@ namespace {
 Image8 randomImage(int w, int h, int channels, unsigned seed) {
     std::mt19937 rng(seed);
     Image8 image(w, h, channels);
-    for (auto& v : image.pixels) v = std::uint8_t(rng() & 0xff);
+    for (auto& v : image.pixels)
+        v = std::uint8_t(rng() & 0xff);
     return image;
 }
 
@@ -25,7 +25,8 @@ Image8 shapes(int w, int h, int shift) {
     Image8 image(w, h, 4, 255);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            const bool disc = (x - w / 3 - shift) * (x - w / 3 - shift) + (y - h / 2) * (y - h / 2) < h * h / 9;
+            const bool disc =
+                (x - w / 3 - shift) * (x - w / 3 - shift) + (y - h / 2) * (y - h / 2) < h * h / 9;
             image.at(x, y, 0) = disc ? 220 : std::uint8_t(x * 255 / w);
             image.at(x, y, 1) = disc ? 60 : std::uint8_t(y * 255 / h);
             image.at(x, y, 2) = std::uint8_t(100 + (x + y) % 50);
@@ -42,7 +43,8 @@ compare::FlipOptions threads(int n) {
 TEST(Flip, EveryBandSplitGivesTheSameMapBitForBit) {
     Image8 a = shapes(203, 131, 0), b = shapes(203, 131, 2);
     ImageF one = compare::flipErrorMap(a, b, threads(1));
-    for (int n : {2, 3, 7}) EXPECT_EQ(compare::flipErrorMap(a, b, threads(n)).pixels, one.pixels) << n << " threads";
+    for (int n : {2, 3, 7})
+        EXPECT_EQ(compare::flipErrorMap(a, b, threads(n)).pixels, one.pixels) << n << " threads";
     // Twin: one changed pixel of the test does change the map (the comparison above can fail).
     b.at(150, 20, 1) ^= 0x40;
     EXPECT_NE(compare::flipErrorMap(a, b, threads(3)).pixels, one.pixels);
@@ -55,7 +57,8 @@ TEST(Flip, FourAndEightLanesGiveTheSameBits) {
     ImageF wide = compare::flipErrorMap(a, b), narrow = compare::flipErrorMap(a, b, four);
     EXPECT_EQ(wide.pixels, narrow.pixels);
     if (!__builtin_cpu_supports("avx2"))
-        std::printf("this CPU has no AVX2: both maps took the 4-lane path, so this checked determinism only\n");
+        std::printf(
+            "this CPU has no AVX2: both maps took the 4-lane path, so this checked determinism only\n");
 }
 
 TEST(Flip, IsSymmetricAndZeroOnIdenticalImages) {
@@ -72,7 +75,8 @@ TEST(Flip, IsSymmetricAndZeroOnIdenticalImages) {
 
 TEST(Flip, MapStaysInTheUnitRangeOnAnyInput) {
     for (auto [w, h] : {std::pair{1, 1}, {1, 40}, {37, 1}, {3, 2}}) {
-        ImageF map = compare::flipErrorMap(randomImage(w, h, 3, unsigned(w * 100 + h)), randomImage(w, h, 3, 7));
+        ImageF map =
+            compare::flipErrorMap(randomImage(w, h, 3, unsigned(w * 100 + h)), randomImage(w, h, 3, 7));
         ASSERT_EQ(map.pixels.size(), std::size_t(w) * h);
         for (float e : map.pixels) {
             EXPECT_TRUE(std::isfinite(e)) << w << "x" << h;
@@ -93,7 +97,9 @@ TEST(Flip, RefusesWhatItCannotCompareWithOneLine) {
     for (float ppd : {0.0f, -3.0f, NAN, INFINITY, 1001.0f}) {
         compare::FlipOptions o;
         o.pixelsPerDegree = ppd;
-        EXPECT_NE(test::errorOf([&] { compare::flipErrorMap(a, a, o); }).find("pixels per degree must be in (0, 1000]"),
+        EXPECT_NE(test::errorOf([&] {
+                      compare::flipErrorMap(a, a, o);
+                  }).find("pixels per degree must be in (0, 1000]"),
                   std::string::npos)
             << ppd;
     }
@@ -101,12 +107,14 @@ TEST(Flip, RefusesWhatItCannotCompareWithOneLine) {
     for (float ppd : {0.01f, 1000.0f}) { // the filters shrink to one tap, or grow to 136
         extreme.pixelsPerDegree = ppd;
         ImageF map = compare::flipErrorMap(shapes(30, 20, 0), shapes(30, 20, 3), extreme);
-        for (float e : map.pixels) ASSERT_TRUE(std::isfinite(e)) << ppd;
+        for (float e : map.pixels)
+            ASSERT_TRUE(std::isfinite(e)) << ppd;
     }
 }
 
 TEST(Flip, WeightedPercentileIsTheReferenceToolsByHand) {
-    // Sorted 0.1 0.2 0.3 0.4, total 1: running sums 0.1 0.3 0.6 1.0 first pass 0.25, 0.5, 0.75 at 0.2, 0.3, 0.4.
+    // Sorted 0.1 0.2 0.3 0.4, total 1: running sums 0.1 0.3 0.6 1.0 first pass 0.25, 0.5, 0.75 at 0.2, 0.3,
+    // 0.4.
     EXPECT_FLOAT_EQ(float(compare::flipWeightedPercentile({0.4f, 0.1f, 0.3f, 0.2f}, 0.25)), 0.2f);
     EXPECT_FLOAT_EQ(float(compare::flipWeightedPercentile({0.4f, 0.1f, 0.3f, 0.2f}, 0.5)), 0.3f);
     EXPECT_FLOAT_EQ(float(compare::flipWeightedPercentile({0.4f, 0.1f, 0.3f, 0.2f}, 0.75)), 0.4f);
@@ -142,7 +150,9 @@ TEST(Flip, MagmaRunsFromDarkPurpleToPaleYellow) {
     map.pixels = {0.0f, 0.5f, 1.0f, 7.0f, NAN};
     Image8 picture = compare::flipMagma(map);
     ASSERT_EQ(picture.channels, 3);
-    auto rgb = [&](int x) { return std::vector<int>{picture.at(x, 0, 0), picture.at(x, 0, 1), picture.at(x, 0, 2)}; };
+    auto rgb = [&](int x) {
+        return std::vector<int>{picture.at(x, 0, 0), picture.at(x, 0, 1), picture.at(x, 0, 2)};
+    };
     // matplotlib's magma at 0, 128/255 and 1 (its _magma_data rows 0, 128, 255, times 255, rounded).
     EXPECT_EQ(rgb(0), (std::vector<int>{0, 0, 4}));
     EXPECT_EQ(rgb(1), (std::vector<int>{183, 55, 121}));

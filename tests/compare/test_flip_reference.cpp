@@ -1,18 +1,17 @@
 // LDR-FLIP (compare/flip.h) against NVIDIA's own implementation: the values in
 // tests/compare/flip_reference/expected.txt were computed by the flip-evaluator package (README there).
-#include <gtest/gtest.h>
+#include "compare/flip.h"
+#include "io/image_io.h"
+#include "support/test_env.h"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include "compare/flip.h"
-#include "io/image_io.h"
-#include "support/test_env.h"
 
 namespace wrinkle {
 namespace {
@@ -30,7 +29,9 @@ struct ReferencePair {
     std::vector<Spot> spots;
 };
 
-fs::path referenceDir() { return test::sourceDir() / "tests/compare/flip_reference"; }
+fs::path referenceDir() {
+    return test::sourceDir() / "tests/compare/flip_reference";
+}
 
 std::vector<ReferencePair> readExpected() {
     std::ifstream in(referenceDir() / "expected.txt");
@@ -43,7 +44,8 @@ std::vector<ReferencePair> readExpected() {
         words >> kind >> name;
         if (kind == "pair") {
             ReferencePair p{name};
-            words >> p.mean >> p.weightedMedian >> p.weightedQuartile1 >> p.weightedQuartile3 >> p.min >> p.max;
+            words >> p.mean >> p.weightedMedian >> p.weightedQuartile1 >> p.weightedQuartile3 >> p.min >>
+                p.max;
             EXPECT_TRUE(words) << line;
             pairs.push_back(p);
         } else if (kind == "spot") {
@@ -61,7 +63,8 @@ struct Loaded {
 };
 
 Loaded load(const std::string& name) {
-    return {io::readImage8(referenceDir() / (name + ".ref.png")), io::readImage8(referenceDir() / (name + ".test.png"))};
+    return {io::readImage8(referenceDir() / (name + ".ref.png")),
+            io::readImage8(referenceDir() / (name + ".test.png"))};
 }
 
 compare::FlipOptions withPpd(float ppd) {
@@ -75,7 +78,8 @@ TEST(FlipReference, TheStoredSetIsComplete) {
     // gamut's corners, an image smaller than the filters, and an identical pair.
     auto pairs = readExpected();
     ASSERT_EQ(pairs.size(), 11u);
-    for (const auto& p : pairs) EXPECT_EQ(p.spots.size(), 4u) << p.name;
+    for (const auto& p : pairs)
+        EXPECT_EQ(p.spots.size(), 4u) << p.name;
 }
 
 TEST(FlipReference, DefaultObserverIsTheReferences) {
@@ -120,7 +124,8 @@ TEST(FlipReference, ErrorMapAgreesAtTheStoredPixels) {
         Loaded images = load(p.name);
         ImageF map = compare::flipErrorMap(images.reference, images.test);
         for (const Spot& spot : p.spots) {
-            EXPECT_NEAR(map.at(spot.x, spot.y), spot.error, 1e-5) << p.name << " at " << spot.x << "," << spot.y;
+            EXPECT_NEAR(map.at(spot.x, spot.y), spot.error, 1e-5)
+                << p.name << " at " << spot.x << "," << spot.y;
             worst = std::max(worst, std::fabs(map.at(spot.x, spot.y) - spot.error));
             ++checked;
         }
@@ -160,7 +165,8 @@ TEST(FlipReference, MagmaPictureIsTheOneTheReferenceToolWrites) {
     for (int y = 0; y < ours.height; ++y)
         for (int x = 0; x < ours.width; ++x) {
             int worst = 0;
-            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(ours.at(x, y, c) - theirs.at(x, y, c)));
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::abs(ours.at(x, y, c) - theirs.at(x, y, c)));
             same += worst == 0;
             coloured += theirs.at(x, y, 0) > 10;
         }
@@ -178,14 +184,15 @@ TEST(FlipReference, UniformPairsGiveTheHandWorkedColourTerm) {
     struct Case {
         std::uint8_t a[3], b[3];
         double flip;
-    } cases[] = {{{0, 0, 0}, {255, 255, 255}, 0.967383}, // HyAB 100.011, above the knee
-                 {{128, 128, 128}, {160, 160, 160}, 0.333050}, // HyAB 12.2843
-                 {{255, 0, 0}, {0, 255, 0}, 0.986661},       // HyAB 158.462
+    } cases[] = {{{0, 0, 0}, {255, 255, 255}, 0.967383},        // HyAB 100.011, above the knee
+                 {{128, 128, 128}, {160, 160, 160}, 0.333050},  // HyAB 12.2843
+                 {{255, 0, 0}, {0, 255, 0}, 0.986661},          // HyAB 158.462
                  {{100, 150, 200}, {100, 150, 210}, 0.153588}}; // HyAB 4.0657
     for (const Case& c : cases) {
         Image8 a(16, 12, 3), b(16, 12, 3);
         for (int i = 0; i < 16 * 12; ++i)
-            for (int ch = 0; ch < 3; ++ch) a.pixels[3 * i + ch] = c.a[ch], b.pixels[3 * i + ch] = c.b[ch];
+            for (int ch = 0; ch < 3; ++ch)
+                a.pixels[3 * i + ch] = c.a[ch], b.pixels[3 * i + ch] = c.b[ch];
         ImageF map = compare::flipErrorMap(a, b);
         float lo = *std::min_element(map.pixels.begin(), map.pixels.end());
         float hi = *std::max_element(map.pixels.begin(), map.pixels.end());
