@@ -44,6 +44,8 @@ if(TARGET wrinkle_gpu_tests)
 endif()
 wrinkle_test_suite(wrinkle_app_tests app wrinkle_app)
 wrinkle_test_suite(wrinkle_normalmap_tests normalmap wrinkle_normalmap wrinkle_io)
+# Image metrics against third-party reference values (FLIP: tests/compare/flip_reference).
+wrinkle_test_suite(wrinkle_compare_tests compare wrinkle_compare wrinkle_io)
 wrinkle_test_suite(wrinkle_viewer_tests viewer wrinkle_io wrinkle_compare)
 
 if(WRINKLE_BUILD_BENCHMARKS)
@@ -52,7 +54,7 @@ if(WRINKLE_BUILD_BENCHMARKS)
   foreach(src ${bench_sources})
     get_filename_component(stem ${src} NAME_WE)
     add_executable(${stem} ${src})
-    target_link_libraries(${stem} PRIVATE wrinkle_normalmap wrinkle_io wrinkle_core benchmark::benchmark
-                                          benchmark::benchmark_main)
+    target_link_libraries(${stem} PRIVATE wrinkle_normalmap wrinkle_compare wrinkle_io wrinkle_core
+                                          benchmark::benchmark benchmark::benchmark_main)
   endforeach()
 endif()
