@@ -172,8 +172,9 @@ TEST(ImageIo, PngCompressionLevelIsApplied) {
     writeImage(dir / "small.png", image, small);
     writeImage(dir / "fast2.png", image, fast);
     EXPECT_GT(fs::file_size(dir / "stored.png"), 256u * 256u * 3u); // level 0 stores every byte
-    // Measured: stored 196998 bytes, level 1 60179 (0.31 of stored), level 9 65651.
-    EXPECT_LT(fs::file_size(dir / "fast.png"), fs::file_size(dir / "stored.png") / 3);
+    // Measured (libdeflate): stored 196998 bytes, level 1 70618 (0.358 of stored), level 9 65492.
+    EXPECT_LT(fs::file_size(dir / "fast.png"), fs::file_size(dir / "stored.png") * 42 / 100);
+    EXPECT_LT(fs::file_size(dir / "small.png"), fs::file_size(dir / "fast.png"));
     EXPECT_NE(fs::file_size(dir / "small.png"), fs::file_size(dir / "fast.png"));
     EXPECT_EQ(readImage8(dir / "stored.png").pixels, image.pixels);
     EXPECT_EQ(fs::file_size(dir / "fast.png"), fs::file_size(dir / "fast2.png")); // twin: same level, same file
