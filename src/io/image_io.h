@@ -46,7 +46,10 @@ struct WriteOptions {
     // size (Sub-filtered rows, 60 KiB calls as the encoder makes them): a smooth 4096² normal map 210 ms / 29.1 %
     // at 1, 367 ms / 27.7 % at 2, 917 ms / 25.3 % at 6 (zlib's run-length level 1: 460 ms / 29.1 %); the
     // benchmark's noisy one 430 ms / 59.6 % at 1, 631 ms / 59.5 % at 2; a 2048² render 46 ms / 3.5 % at 1,
-    // 51 ms / 3.1 % at 6. Above 1 every level costs 1.5-4x the time for 1-5 % less size.
+    // 51 ms / 3.1 % at 6. Above 1 every level costs 1.5-4x the time for 1-5 % less size. Level 1 also codes a
+    // piece as literals only (no LZ77 search, io/deflate_huffman.h) where that is at most 2 % larger, as on
+    // noisy maps: the benchmark's noisy 4096² normal map then costs 0.37-0.43 s of CPU for the whole
+    // height2normal process instead of 0.52-0.67 s, at 28.8 MB (42.8 %, pngcheck).
     int pngCompression = 1;
     // OIIO "compression" for TIFF and EXR files: "none" is fastest; "zip" is smaller (TIFF, EXR).
     std::string tiffCompression = "zip";

@@ -1,7 +1,8 @@
 // A PNG encoder (PNG spec 2nd ed. §5 datastream, §9 filter type 1 "Sub", §10 zlib) that deflates row
-// bands in parallel with libdeflate: each band is a run of deflate pieces that ends byte-aligned and not final
+// bands in parallel: each band is a run of deflate pieces that ends byte-aligned and not final
 // (deflate_pieces.h; the last band's last piece ends the stream), so the concatenation is one valid zlib
-// stream; the Adler-32 of the whole is combined from the bands'.
+// stream; the Adler-32 of the whole is combined from the bands'. At level 1 a piece is libdeflate's level 1
+// or a block of literals only (deflate_huffman.h), whichever came out smaller the last time both were tried.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include <libdeflate.h>
 #include <zlib.h> // adler32_combine only
 
+#include "io/deflate_huffman.h"
 #include "io/deflate_pieces.h"
 #include "io/png_codec.h"
 
@@ -38,6 +40,35 @@ struct Band {
     bool ok = false;
 };
 
+// How the pieces of a band are coded at level 1: literals only (no LZ77 search) where that is no more than 2 %
+// larger than libdeflate's level 1 — on noisy data LZ77 finds almost nothing and costs 5x the time; both are
+// tried on every 32nd piece, so a band whose content changes switches back.
+class PieceCoder {
+  public:
+    explicit PieceCoder(int level) : level_(level) {}
+    void append(libdeflate_compressor* compressor, const unsigned char* data, std::size_t size, bool endsStream,
+                std::vector<unsigned char>& out) {
+        if (level_ != 1) return deflate::appendPiece(compressor, data, size, endsStream, out);
+        if (piece_++ % 32 == 0) {
+            trialLz_.clear(), trialLiterals_.clear();
+            deflate::appendPiece(compressor, data, size, endsStream, trialLz_);
+            deflate::appendLiterals(data, size, endsStream, trialLiterals_);
+            literals_ = trialLiterals_.size() <= trialLz_.size() + trialLz_.size() / 50;
+            const auto& chosen = literals_ ? trialLiterals_ : trialLz_;
+            out.insert(out.end(), chosen.begin(), chosen.end());
+            return;
+        }
+        if (literals_) deflate::appendLiterals(data, size, endsStream, out);
+        else deflate::appendPiece(compressor, data, size, endsStream, out);
+    }
+
+  private:
+    int level_;
+    std::size_t piece_ = 0;
+    bool literals_ = false;
+    std::vector<unsigned char> trialLz_, trialLiterals_;
+};
+
 // Filters the band's rows (type byte + Sub differences, big-endian samples) a few at a time and deflates each
 // group as one piece: whole rows of at most deflate::kCallBytes (one row when a row is longer).
 void encodeBand(Band& band, int width, int channels, int bits, const unsigned char* samples, int level) {
@@ -49,6 +80,7 @@ void encodeBand(Band& band, int width, int channels, int bits, const unsigned ch
         libdeflate_alloc_compressor(level), libdeflate_free_compressor);
     if (!compressor) return;
     band.deflated.reserve(std::size_t(band.rows) * (rowBytes + 1) / 2);
+    PieceCoder coder(level);
     for (int y0 = band.firstRow; y0 < band.firstRow + band.rows; y0 += rowsPerPiece) {
         const int y1 = std::min(y0 + rowsPerPiece, band.firstRow + band.rows);
         filtered.resize(std::size_t(y1 - y0) * (rowBytes + 1));
@@ -65,7 +97,7 @@ void encodeBand(Band& band, int width, int channels, int bits, const unsigned ch
         band.adler = libdeflate_adler32(band.adler, filtered.data(), filtered.size());
         band.filteredSize += filtered.size();
         const bool endsStream = band.last && y1 == band.firstRow + band.rows;
-        deflate::appendPiece(compressor.get(), filtered.data(), filtered.size(), endsStream, band.deflated);
+        coder.append(compressor.get(), filtered.data(), filtered.size(), endsStream, band.deflated);
     }
     band.ok = true;
 }

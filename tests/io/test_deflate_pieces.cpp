@@ -10,6 +10,7 @@
 #include <zlib.h>
 
 #include "io/deflate_pieces.h"
+#include "support/raw_inflate.h"
 
 namespace wrinkle::io {
 namespace {
@@ -17,19 +18,6 @@ namespace {
 using Bytes = std::vector<unsigned char>;
 
 // Raw inflate of the whole stream by zlib; `ended` says whether zlib met the final block.
-Bytes inflateRaw(const Bytes& stream, std::size_t expected, bool& ended) {
-    Bytes out(expected + 1024);
-    z_stream z{};
-    inflateInit2(&z, -15);
-    z.next_in = const_cast<unsigned char*>(stream.data());
-    z.avail_in = uInt(stream.size());
-    z.next_out = out.data();
-    z.avail_out = uInt(out.size());
-    ended = inflate(&z, Z_FINISH) == Z_STREAM_END;
-    out.resize(z.total_out);
-    inflateEnd(&z);
-    return out;
-}
 
 // Pieces of several kinds: smooth bytes (long one-block calls), noise (stored blocks chosen by libdeflate),
 // 100 literals below 144 (libdeflate picks fixed codes: written as a stored block instead), and a piece too long
@@ -64,7 +52,7 @@ TEST(DeflatePieces, JoinedPiecesInflateToTheInputWithZlibAtEveryLevel) {
                                  &stats);
         libdeflate_free_compressor(compressor);
         bool ended = false;
-        EXPECT_EQ(inflateRaw(stream, input.size(), ended), input) << level;
+        EXPECT_EQ(test::inflateRaw(stream, input.size(), ended), input) << level;
         EXPECT_TRUE(ended) << level;
         // Every path taken: joins as they came, splits of the 200000-byte piece, stored floors for the literals.
         EXPECT_GE(stats.calls, pieces.size() - 2) << level;
@@ -88,7 +76,7 @@ TEST(DeflatePieces, LibdeflatesOwnOutputsSimplyConcatenatedAreNotOneStream) {
     }
     libdeflate_free_compressor(compressor);
     bool ended = false;
-    EXPECT_EQ(inflateRaw(stream, total, ended).size(), pieces[0].size());
+    EXPECT_EQ(test::inflateRaw(stream, total, ended).size(), pieces[0].size());
     EXPECT_TRUE(ended);
 }
 
