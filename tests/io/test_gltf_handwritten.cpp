@@ -170,7 +170,8 @@ TEST(GltfHandwritten, MissingNormalsAreFlatPerTriangle) {
     // normals to +z, the average of the two faces.
     GltfLoadOptions smooth;
     smooth.missingNormals = MissingNormals::Smooth;
-    const Mesh& welded = *loadGltf(b.write(dir, "roofSmooth"), smooth).primitives.at(0).mesh;
+    GltfScene smoothScene = loadGltf(b.write(dir, "roofSmooth"), smooth); // held: the mesh lives in it
+    const Mesh& welded = *smoothScene.primitives.at(0).mesh;
     ASSERT_EQ(welded.vertices.size(), 6u);
     EXPECT_NEAR(glm::length(welded.vertices[2].normal - glm::vec3(0, 0, 1)), 0.0f, 1e-6f);
 }
