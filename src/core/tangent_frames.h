@@ -15,6 +15,10 @@ enum class UvOrigin {
     BottomLeft, // OpenGL, the lecture's slides: v grows upward, bitangent = +dP/dv
 };
 
+// Which builder makes a mesh's tangents: MikkTSpace's frames (mikktspace.h, what glTF's normal maps are
+// baked against), or this file's per-vertex average (split only where handedness changes).
+enum class TangentRule { MikkTSpace, PerVertexAverage };
+
 struct TangentFrameOptions {
     // Mesh::hasTangents && keepSuppliedTangents: leave the mesh untouched (a glTF file's TANGENT wins).
     bool keepSuppliedTangents = false;

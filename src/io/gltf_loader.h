@@ -15,6 +15,7 @@
 
 #include "core/image.h"
 #include "core/mesh.h"
+#include "core/tangent_frames.h"
 #include "io/image_io.h"
 
 namespace wrinkle::io {
@@ -37,8 +38,10 @@ enum class MissingNormals {
 };
 
 struct GltfLoadOptions {
-    // true: every primitive's TANGENT is rebuilt by buildTangentFrames (the file's are ignored).
+    // true: every primitive's TANGENT is rebuilt (the file's are ignored).
     bool regenerateTangents = false;
+    // How missing or regenerated tangents are built: MikkTSpace's frames, as the glTF spec asks of a client.
+    TangentRule tangentRule = TangentRule::MikkTSpace;
     MissingNormals missingNormals = MissingNormals::Flat;
     // false: textures are not decoded (GltfTexture::image stays empty); for tools that need geometry only.
     bool decodeTextures = true;
@@ -59,7 +62,7 @@ struct GltfPrimitive {
     int meshIndex = 0;                       // glTF mesh and primitive it came from
     int primitiveIndex = 0;
     TangentSource tangents = TangentSource::None;
-    std::size_t splitVertices = 0;           // vertices buildTangentFrames appended (mirrored uvs); 0 if supplied
+    std::size_t splitVertices = 0;           // vertices the tangent builder appended (several frames); 0 if supplied
     int uvSet = 0;                           // which TEXCOORD_n became Vertex::uv
 };
 

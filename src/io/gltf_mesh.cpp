@@ -5,6 +5,7 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "core/mikktspace.h"
 #include "core/tangent_frames.h"
 #include "io/gltf_convert.h"
 
@@ -258,7 +259,8 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
         mesh->hasTangents = true;
         out.tangents = TangentSource::Supplied;
     } else {
-        out.splitVertices = buildTangentFrames(*mesh).splitVertices;
+        out.splitVertices = options.tangentRule == TangentRule::MikkTSpace ? buildMikkTSpaceFrames(*mesh).splitVertices
+                                                                             : buildTangentFrames(*mesh).splitVertices;
         out.tangents = mesh->hasUvs ? TangentSource::Generated : TangentSource::None;
     }
     out.mesh = std::move(mesh);
