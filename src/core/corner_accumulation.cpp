@@ -11,6 +11,7 @@
 #include "core/cpu_features.h"
 #include "core/error.h"
 #include "core/simd_lanes.h"
+#include "core/triangle_lanes.h"
 
 #include <algorithm>
 #include <bit>
@@ -23,17 +24,6 @@ namespace wrinkle {
 namespace {
 
 using namespace lanes;
-constexpr float kPi = 3.14159265358979f;
-
-// One group of W triangles: their corners' vertex indices and attributes, one lane per triangle.
-template <int W>
-struct Group {
-    using F = typename Lanes<W>::F;
-    const std::uint32_t* corners; // 3 W vertex indices, triangle by triangle, in the mesh or in `spare`
-    std::uint32_t spare[3 * W];   // a short last group, its last triangle repeated in the unused lanes
-    F position[3][3], normal[3][3], uv[3][2]; // [corner][axis]
-    std::uint32_t index(int k, int lane) const { return corners[3 * lane + k]; }
-};
 
 // What a group gives the scatter: per corner and lane the CornerSum to add, (weighted T, 1), or zero for
 // a degenerate triangle.
@@ -44,29 +34,6 @@ struct Contributions {
     unsigned validLanes;                 // bit l: lane l's triangle is not degenerate
     bool anyLeft;                        // some lane has a w = -1 corner
 };
-
-// atan2(y, x) for y > 0 within 1e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], unfolded by symmetry).
-template <typename F>
-WRINKLE_LANE_INLINE F approximateAtan2(F y, F x) {
-    F ax = absolute(x);
-    F spread = absolute(ax - y);
-    F r = (ax + y - spread) / (ax + y + spread); // min / max
-    F r2 = r * r;
-    F a = r * (0.9998660f + r2 * (-0.3302995f + r2 * (0.1801410f + r2 * (-0.0851330f + r2 * 0.0208351f))));
-    a = 0.25f * kPi + signOf(y - ax) * (0.25f * kPi - a); // y > |x|: pi/2 - a
-    return 0.5f * kPi + signOf(x) * (a - 0.5f * kPi);     // x < 0: pi - a
-}
-
-// 1 / sqrt(x) within 5e-6 relative for normal positive floats: the bit-pattern estimate and two Newton
-// steps (Lomont 2003, "Fast inverse square root"). x below FLT_MIN (a triangle of 1e-19 area) gets a
-// rougher, still finite and positive, weight.
-template <typename F>
-WRINKLE_LANE_INLINE F approximateInverseSqrt(F x) {
-    using U = typename Lanes<sizeof(F) / 4>::U; // unsigned: a degenerate lane's -NaN must not overflow
-    F y = F(0x5f375a86u - (U(x) >> 1));
-    y *= 1.5f - 0.5f * x * y * y;
-    return y * (1.5f - 0.5f * x * y * y);
-}
 
 // Edges, uv determinant, validity, corner angles over |t| and each corner's handedness, for W lanes.
 // w = -sign(det) * sign(dot(N, e1 x e2)) for bitangent = -dP/dv, since cross(dP/du, dP/dv) is
@@ -99,7 +66,7 @@ WRINKLE_LANE_INLINE void measure(const Group<W>& g, bool vGrowsUp, Contributions
     F perLength = approximateInverseSqrt(tangentLength2);
     F angle0 = approximateAtan2(faceLength, dot3(e1, e2));
     F angle1 = approximateAtan2(faceLength, dot3(e1, c21));
-    F angle2 = kPi - angle0 - angle1;
+    F angle2 = kLanePi - angle0 - angle1;
     F weight[3] = {angle0 * perLength, angle1 * perLength, 0.5f * (angle2 + absolute(angle2)) * perLength};
     I negativeDet = (det < 0.0f) ^ (vGrowsUp ? I{} - 1 : I{});
     I left = I{};
@@ -162,57 +129,6 @@ WRINKLE_LANE_INLINE void scatter(const Group<W>& g, const Contributions<W>& c, i
         to.leftCorners[first + std::size_t(l)] = std::uint8_t(left);
         for (int k = 0; k < 3; ++k)
             add((left >> k & 1u) != 0 ? to.left : to.right, k, l);
-    }
-}
-
-[[noreturn]] void throwIndexOutOfRange(std::uint32_t index, std::size_t vertexCount) {
-    throw Error("mesh index " + std::to_string(index) + " is out of range (" + std::to_string(vertexCount) +
-                " vertices)");
-}
-
-// Points the group at the indices of triangles [first, first + lanes) and checks them. A short last group
-// repeats its last triangle in the spare lanes, which the scatter skips.
-template <int W>
-WRINKLE_LANE_INLINE void loadIndices(const Mesh& mesh, std::size_t first, int lanes, Group<W>& g) {
-    g.corners = mesh.indices.data() + 3 * first;
-    if (lanes < W) {
-        for (int i = 0; i < 3 * W; ++i)
-            g.spare[i] = g.corners[i < 3 * lanes ? i : 3 * (lanes - 1) + i % 3];
-        g.corners = g.spare;
-    }
-    std::uint32_t largest = 0;
-    for (int i = 0; i < 3 * W; ++i)
-        largest = largest > g.corners[i] ? largest : g.corners[i];
-    if (largest >= mesh.vertices.size()) throwIndexOutOfRange(largest, mesh.vertices.size());
-}
-
-static_assert(offsetof(Vertex, position) == 0 && offsetof(Vertex, normal) == 12 && offsetof(Vertex, uv) == 24,
-              "loadCorners reads position, normal and uv as the first 8 floats of a Vertex");
-
-// Each corner's 8 floats from W vertices: 16-byte loads, 4 vertices per 128-bit half, transposed.
-template <int W>
-WRINKLE_LANE_INLINE void loadCorners(const Mesh& mesh, Group<W>& g) {
-    using F = typename Lanes<W>::F;
-    const char* base = reinterpret_cast<const char*>(mesh.vertices.data());
-    for (int k = 0; k < 3; ++k) {
-        F head[4], tail[4]; // floats 0-3 (position, normal.x) and 4-7 (normal.yz, uv) of each vertex
-        for (int i = 0; i < 4; ++i) {
-            const char* vertex[W / 4];
-            for (int q = 0; q < W / 4; ++q)
-                vertex[q] = base + std::size_t(g.index(k, i + 4 * q)) * sizeof(Vertex);
-            head[i] = loadQuarters<W>(vertex);
-            for (const char*& v : vertex)
-                v += 16;
-            tail[i] = loadQuarters<W>(vertex);
-        }
-        F columns[4];
-        transposeQuads<W>(head, columns);
-        for (int a = 0; a < 3; ++a)
-            g.position[k][a] = columns[a];
-        g.normal[k][0] = columns[3];
-        transposeQuads<W>(tail, columns);
-        g.normal[k][1] = columns[0], g.normal[k][2] = columns[1];
-        g.uv[k][0] = columns[2], g.uv[k][1] = columns[3];
     }
 }
 

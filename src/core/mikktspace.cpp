@@ -1,13 +1,18 @@
-// MikkTSpace frames (mikktspace.h): weld, triangle flags, fans, then every vertex framed by the reference
-// rules (mikktspace_exact.h) or, where a vertex has one plain group, by the SIMD sum.
+// MikkTSpace frames (mikktspace.h): corner counts, the weld, then one SIMD pass over the triangles that
+// frames every vertex with one plain group as its last corner arrives (mikktspace_pool.h), and the
+// reference's rules for the others (mikktspace_exact.h).
 #include "core/mikktspace.h"
 
 #include "core/error.h"
 #include "core/mikktspace_exact.h"
 #include "core/mikktspace_fans.h"
+#include "core/mikktspace_lanes.h"
+#include "core/mikktspace_pool.h"
+#include "core/mikktspace_scratch.h"
 #include "core/mikktspace_triangle.h"
 #include "core/mikktspace_weld.h"
 
+#include <algorithm>
 #include <string>
 
 namespace wrinkle {
@@ -15,70 +20,89 @@ namespace {
 
 using namespace mikk;
 
-void checkIndices(const Mesh& mesh) {
-    if (mesh.indices.size() % 3 != 0)
-        throw Error("mesh has " + std::to_string(mesh.indices.size()) + " indices, not a multiple of 3");
-    for (std::uint32_t index : mesh.indices)
-        if (index >= mesh.vertices.size())
-            throw Error("mesh index " + std::to_string(index) + " is out of range (" +
-                        std::to_string(mesh.vertices.size()) + " vertices)");
-}
-
-std::vector<std::uint8_t> triangleFlags(const Mesh& mesh, bool vGrowsUp) {
-    std::vector<std::uint8_t> flags(mesh.triangleCount());
-    for (std::size_t f = 0; f < flags.size(); ++f) {
-        glm::vec3 p[3];
-        glm::vec2 t[3];
-        for (std::size_t k = 0; k < 3; ++k) {
-            const Vertex& v = mesh.vertices[mesh.indices[3 * f + k]];
-            p[k] = v.position, t[k] = fedUv(v.uv, vGrowsUp);
-        }
-        flags[f] = triangleDerivativesMikk(p, t).flags;
-    }
-    return flags;
-}
-
 void applyExactFrames(Mesh& mesh, ExactFrames& exact) {
     mesh.vertices.insert(mesh.vertices.end(), exact.copies.begin(), exact.copies.end());
     for (const auto& [corner, vertex] : exact.rewrites)
         mesh.indices[corner] = vertex;
 }
 
+// The corners of every vertex marked, by a scan of the indices.
+void addCornersOf(const Mesh& mesh, const std::vector<std::uint8_t>& marked,
+                  std::vector<std::pair<std::uint32_t, std::uint32_t>>& corners) {
+    for (std::size_t c = 0; c < mesh.indices.size(); ++c)
+        if (marked[mesh.indices[c]] != 0) corners.emplace_back(mesh.indices[c], std::uint32_t(c));
+}
+
+// The vertices the pass could not frame, with their corners. Where the weld found twins, those and every
+// vertex sharing a triangle with one are framed again: the pass saw a twin as a vertex of its own, and a
+// neighbour's fan through a twin as open where the reference sees it closed.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> cornersToFrameExactly(const Mesh& mesh, const Weld& weld,
+                                                                          PoolResult& pool) {
+    if (pool.overflowed.empty() && !weld.any()) return std::move(pool.complexCorners);
+    std::vector<std::uint8_t> marked(mesh.vertices.size(), 0);
+    for (std::uint32_t v : pool.overflowed)
+        marked[v] = 1;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> corners;
+    if (!weld.any()) {
+        corners = std::move(pool.complexCorners);
+        addCornersOf(mesh, marked, corners);
+        return corners;
+    }
+    for (const auto& [vertex, corner] : pool.complexCorners)
+        marked[vertex] = 1;
+    for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
+        const std::uint32_t* i = &mesh.indices[3 * t];
+        if (weld.twinned(i[0]) || weld.twinned(i[1]) || weld.twinned(i[2])) marked[i[0]] = marked[i[1]] = marked[i[2]] = 1;
+    }
+    addCornersOf(mesh, marked, corners);
+    return corners;
+}
+
 } // namespace
 
-MikkTSpaceStats buildMikkTSpaceFrames(Mesh& mesh, const MikkTSpaceOptions& options) {
-    checkIndices(mesh);
+MikkTSpaceScratch::MikkTSpaceScratch() : buffers_(std::make_unique<Buffers>()) {}
+MikkTSpaceScratch::~MikkTSpaceScratch() = default;
+MikkTSpaceScratch::MikkTSpaceScratch(MikkTSpaceScratch&&) noexcept = default;
+MikkTSpaceScratch& MikkTSpaceScratch::operator=(MikkTSpaceScratch&&) noexcept = default;
+
+MikkTSpaceStats buildMikkTSpaceFrames(Mesh& mesh, const MikkTSpaceOptions& options, MikkTSpaceScratch* scratch) {
+    if (mesh.indices.size() % 3 != 0)
+        throw Error("mesh has " + std::to_string(mesh.indices.size()) + " indices, not a multiple of 3");
+    MikkTSpaceScratch own;
+    Buffers& buffers = (scratch != nullptr ? *scratch : own).buffers();
+    std::vector<std::uint32_t> unused;
+    const std::size_t used = countCorners(mesh, buffers.states, unused); // throws on an index out of range
     MikkTSpaceStats stats;
     if (!mesh.hasUvs) {
         for (Vertex& v : mesh.vertices)
-            v.tangent = glm::vec4(anyPerpendicular(glm::normalize(v.normal)), 1.0f);
+            v.tangent = perpendicularFrame(v.normal);
         mesh.hasTangents = true;
         return stats;
     }
+    for (std::uint32_t v : unused)
+        mesh.vertices[v].tangent = perpendicularFrame(mesh.vertices[v].normal);
     const bool vGrowsUp = options.uvOrigin == UvOrigin::BottomLeft;
-    const Weld weld = weldIdenticalVertices(mesh, vGrowsUp);
-    std::vector<std::uint8_t> flags = triangleFlags(mesh, vGrowsUp);
+    Welder welder(mesh, vGrowsUp, used, buffers);
+    VertexPool pool(mesh, welder, buffers.states, buffers.blocks, buffers.freeBlocks, options.exactEverywhere);
+    std::vector<std::uint8_t> flags =
+        sumCorners(mesh, vGrowsUp, pool, options.widestSimd ? CornerLanes::Eight : CornerLanes::Four);
     for (std::uint8_t f : flags) {
         stats.degenerateTriangles += (f & kDegenerate) != 0;
         stats.groupWithAnyTriangles += (f & (kDegenerate | kGroupWithAny)) == kGroupWithAny;
     }
-    const Fans fans = gatherFans(mesh, weld);
-    std::vector<VertexKind> kinds = classifyVertices(mesh, weld, fans, flags);
-    std::vector<std::uint32_t> exactVertices;
-    for (std::size_t v = 0; v < kinds.size(); ++v) {
-        if (kinds[v] == VertexKind::Unused || kinds[v] == VertexKind::Twin)
-            mesh.vertices[v].tangent = glm::vec4(anyPerpendicular(glm::normalize(mesh.vertices[v].normal)), 1.0f);
-        if (kinds[v] == VertexKind::Complex || (kinds[v] == VertexKind::Simple)) // TODO(fast path)
-            exactVertices.push_back(std::uint32_t(v));
+    const Weld weld = welder.finish();
+    PoolResult complex = pool.take();
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> corners = cornersToFrameExactly(mesh, weld, complex);
+    if (!corners.empty()) {
+        const CornerLists fans = gatherCornerLists(std::move(corners), weld);
+        ExactFrames exact;
+        frameExactly({mesh, weld, fans, flags, vGrowsUp}, exact);
+        stats.exactVertices = fans.vertices.size();
+        stats.splitVertices = exact.copies.size();
+        stats.unreachedCorners = exact.unreachedCorners;
+        stats.zeroTangents = exact.zeroTangents;
+        applyExactFrames(mesh, exact);
     }
-    (void)options.exactEverywhere;
-    ExactFrames exact;
-    frameExactly({mesh, weld, fans, flags, vGrowsUp}, exactVertices, exact);
-    stats.exactVertices = exactVertices.size();
-    stats.splitVertices = exact.copies.size();
-    stats.unreachedCorners = exact.unreachedCorners;
-    stats.zeroTangents = exact.zeroTangents;
-    applyExactFrames(mesh, exact);
     mesh.hasTangents = true;
     return stats;
 }

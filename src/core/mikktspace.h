@@ -11,8 +11,28 @@
 #include "core/tangent_frames.h"
 
 #include <cstddef>
+#include <memory>
 
 namespace wrinkle {
+
+namespace mikk {
+struct Buffers;
+}
+
+// The buffers of a build, to keep across the builds of many meshes (a file's primitives, a benchmark's
+// iterations): a build then touches memory the process already has instead of fresh pages, whose first
+// touch the kernel charges a fault each.
+class MikkTSpaceScratch {
+  public:
+    MikkTSpaceScratch();
+    ~MikkTSpaceScratch();
+    MikkTSpaceScratch(MikkTSpaceScratch&&) noexcept;
+    MikkTSpaceScratch& operator=(MikkTSpaceScratch&&) noexcept;
+    mikk::Buffers& buffers() { return *buffers_; }
+
+  private:
+    std::unique_ptr<mikk::Buffers> buffers_;
+};
 
 struct MikkTSpaceOptions {
     // TopLeft (glTF, Vulkan): the reference is fed (u, 1 - v) and its sign kept, as Blender's glTF
@@ -39,6 +59,8 @@ struct MikkTSpaceStats {
 // multiple of 3 or an index is out of range (mesh unchanged). Normals must be unit length (as the
 // reference assumes). A mesh without uvs (hasUvs false) gets some unit tangent perpendicular to N, w = +1,
 // at every vertex: nothing defines one.
-MikkTSpaceStats buildMikkTSpaceFrames(Mesh& mesh, const MikkTSpaceOptions& options = {});
+// `scratch`: buffers to reuse (none: the build allocates its own).
+MikkTSpaceStats buildMikkTSpaceFrames(Mesh& mesh, const MikkTSpaceOptions& options = {},
+                                      MikkTSpaceScratch* scratch = nullptr);
 
 } // namespace wrinkle

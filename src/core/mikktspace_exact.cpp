@@ -32,11 +32,11 @@ struct Fan {
     std::vector<bool> groupPreserving; // per group: orientation preserving (w = +1)
 };
 
-Fan fanOf(const ExactInput& in, std::uint32_t v) {
+Fan fanOf(const ExactInput& in, std::size_t list) {
     Fan fan;
-    fan.vertex = v;
+    fan.vertex = in.fans.vertices[list];
     const std::uint32_t* indices = in.mesh.indices.data();
-    for (std::uint32_t c : in.fans.of(v)) {
+    for (std::uint32_t c : in.fans.of(list)) {
         const std::uint32_t base = c - c % 3;
         FanCorner corner;
         corner.corner = c;
@@ -247,11 +247,11 @@ bool touchesGroupWithAny(const Fan& fan, std::span<const std::uint8_t> flags) {
 
 } // namespace
 
-void frameExactly(const ExactInput& in, std::span<const std::uint32_t> vertices, ExactFrames& out) {
+void frameExactly(const ExactInput& in, ExactFrames& out) {
     std::vector<Fan> withAny; // framed last, together, in the reference's global seed order
     Grouping local(in.triangleFlags, false);
-    for (std::uint32_t v : vertices) {
-        Fan fan = fanOf(in, v);
+    for (std::size_t list = 0; list < in.fans.vertices.size(); ++list) {
+        Fan fan = fanOf(in, list);
         pairEdges(fan);
         if (touchesGroupWithAny(fan, in.triangleFlags)) {
             withAny.push_back(std::move(fan));

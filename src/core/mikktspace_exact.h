@@ -34,14 +34,14 @@ struct ExactFrames {
 struct ExactInput {
     Mesh& mesh; // read: positions, normals, uvs, indices; written: the tangents of the vertices framed
     const Weld& weld;
-    const Fans& fans;
+    const CornerLists& fans; // the corners of every vertex to frame (with its twins'), ascending
     std::span<std::uint8_t> triangleFlags; // mikktspace_triangle.h's flags; orientations get adopted in place
     bool vGrowsUp = false;
 };
 
-// The frames of every vertex in `vertices` (welded representatives, each framed with its twins). Vertices
-// whose triangles include a "group with anything" one are framed together, in the reference's global order
-// (which group reaches such a triangle first decides its orientation for all three of its corners).
-void frameExactly(const ExactInput& in, std::span<const std::uint32_t> vertices, ExactFrames& out);
+// The frames of every vertex of in.fans (each framed with its twins). Vertices whose triangles include a
+// "group with anything" one are framed together, in the reference's global order (which group reaches
+// such a triangle first decides its orientation for all three of its corners).
+void frameExactly(const ExactInput& in, ExactFrames& out);
 
 } // namespace wrinkle::mikk

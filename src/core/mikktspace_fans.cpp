@@ -1,97 +1,95 @@
-// Fans and the simple-vertex test (mikktspace_fans.h). A vertex is simple when the reference would give
-// it exactly one group: all its triangles usable and of one orientation, and their edges at the vertex
-// pairing up one to one (so the reference's greedy pairing has no choice to make) into a single chain or
-// ring of triangles. Then its frame is the angle-weighted sum the SIMD passes compute; every other vertex
-// goes through mikktspace_exact.h.
+// The one-fan test and corner lists (mikktspace_fans.h).
 #include "core/mikktspace_fans.h"
 
-#include "core/mikktspace_triangle.h"
-
 #include <algorithm>
+#include <bit>
+#include <cstdint>
+
 
 namespace wrinkle::mikk {
 namespace {
 
-constexpr std::size_t kLargestSimpleFan = 32; // larger fans (rare) take the exact path
-
-// Whether the corners' edges at the vertex pair one to one into one chain or ring. next[j] / prev[j]: the
-// welded vertices after and before the vertex in corner j's triangle.
-bool formsOneFan(const std::uint32_t* next, const std::uint32_t* prev, std::size_t k) {
-    std::int8_t outPartner[kLargestSimpleFan];
-    bool hasInPartner[kLargestSimpleFan] = {};
-    for (std::size_t j = 0; j < k; ++j) {
-        int partners = 0, sameNext = 0, partner = -1;
-        for (std::size_t b = 0; b < k; ++b) {
-            if (prev[b] == next[j]) ++partners, partner = int(b);
-            sameNext += next[b] == next[j];
-        }
-        if (partners > 1 || (partners == 1 && sameNext > 1)) return false; // the greedy pairing would choose
-        outPartner[j] = std::int8_t(partner);
-        if (partner >= 0) hasInPartner[partner] = true;
+// Corners up to 8, branch free: fixed trip counts and a walk of eight steps (a fan's size varies from
+// vertex to vertex, and the loops' exits mispredicted at every vertex).
+bool formsOneSmallFan(const std::uint32_t* next, const std::uint32_t* prev, std::size_t k) {
+    std::uint32_t p[8], n[8];
+    for (std::size_t b = 0; b < 8; ++b) {
+        p[b] = b < k ? prev[b] : 0xffffffffu; // values no vertex has, and that differ
+        n[b] = b < k ? next[b] : 0xfffffffeu;
     }
-    std::size_t start = 0, starts = 0;
-    for (std::size_t j = 0; j < k; ++j)
-        if (!hasInPartner[j]) start = j, ++starts;
-    if (starts > 1) return false;
-    std::size_t visited = 1;
-    for (int j = outPartner[start]; j >= 0 && std::size_t(j) != start; j = outPartner[j])
-        ++visited;
-    return visited == k;
+    std::uint64_t successors = 0;
+    std::uint32_t predecessors = 0, hasSuccessor = 0, conflicts = 0;
+    for (std::size_t j = 0; j < 8; ++j) {
+        std::uint32_t mask = 0;
+        for (std::size_t b = 0; b < 8; ++b)
+            mask |= std::uint32_t(p[b] == n[j]) << b;
+        conflicts |= (mask & (mask - 1)) | (mask & predecessors);
+        predecessors |= mask;
+        hasSuccessor |= std::uint32_t(mask != 0) << j;
+        successors |= std::uint64_t(std::countr_zero(mask | 0x100u) & 15) << (4 * j);
+    }
+    const std::uint32_t all = (1u << k) - 1u, starts = all & ~predecessors;
+    const unsigned start = unsigned(std::countr_zero(starts | 0x100u)) & 7u; // a ring: corner 0
+    std::uint32_t visited = 1u << start;
+    unsigned j = start;
+    for (int step = 0; step < 7; ++step) { // stays put once the chain ends
+        const unsigned following = unsigned(successors >> (4 * j)) & 15u;
+        j = (hasSuccessor >> j & 1u) != 0 ? following : j;
+        visited |= 1u << j;
+    }
+    return conflicts == 0 && (starts & (starts - 1)) == 0 && visited == all;
 }
 
 } // namespace
 
-Fans gatherFans(const Mesh& mesh, const Weld& weld) {
-    Fans fans;
-    const std::size_t n = mesh.vertices.size();
-    fans.offsets.assign(n + 1, 0);
-    for (std::uint32_t index : mesh.indices)
-        ++fans.offsets[weld.of(index) + 1];
-    for (std::size_t v = 0; v < n; ++v)
-        fans.offsets[v + 1] += fans.offsets[v];
-    fans.corners.resize(mesh.indices.size());
-    std::vector<std::uint32_t> cursor(fans.offsets.begin(), fans.offsets.end() - 1);
-    for (std::size_t c = 0; c < mesh.indices.size(); ++c)
-        fans.corners[cursor[weld.of(mesh.indices[c])]++] = std::uint32_t(c);
-    return fans;
+// Each corner's edge to `next` pairs with the corner whose edge comes from there. The reference pairs
+// greedily, so where a vertex pair has two candidates on one side the result depends on the order: such a
+// fan is refused (two edges to one vertex pointing at one corner, or one edge matching two corners). Then
+// every corner has at most one successor and one predecessor, and the fan is one chain or ring when a walk
+// from the chain's start (or anywhere on a ring) meets all k corners. Successors are packed four bits each
+// into one register, so the walk does not wait on memory.
+bool formsOneFan(const std::uint32_t* next, const std::uint32_t* prev, std::size_t k) {
+    if (k <= 8) return formsOneSmallFan(next, prev, k);
+    if (k > kLargestSimpleFan) return false;
+    std::uint64_t successors = 0;
+    std::uint32_t hasSuccessor = 0, hasPredecessor = 0;
+    for (std::size_t j = 0; j < k; ++j) {
+        std::uint32_t mask = 0;
+        for (std::size_t b = 0; b < k; ++b)
+            mask |= std::uint32_t(prev[b] == next[j]) << b;
+        if ((mask & (mask - 1)) != 0 || (mask & hasPredecessor) != 0) return false;
+        hasPredecessor |= mask;
+        if (mask == 0) continue;
+        hasSuccessor |= 1u << j;
+        successors |= std::uint64_t(std::countr_zero(mask)) << (4 * j);
+    }
+    const std::uint32_t starts = ((1u << k) - 1u) & ~hasPredecessor;
+    if ((starts & (starts - 1)) != 0) return false;
+    const unsigned start = starts != 0 ? unsigned(std::countr_zero(starts)) : 0u;
+    std::size_t visited = 1;
+    for (unsigned j = start; (hasSuccessor >> j & 1u) != 0;) {
+        j = unsigned(successors >> (4 * j)) & 15u;
+        if (j == start) break;
+        ++visited;
+    }
+    return visited == k;
 }
 
-std::vector<VertexKind> classifyVertices(const Mesh& mesh, const Weld& weld, const Fans& fans,
-                                         std::span<const std::uint8_t> triangleFlags) {
-    const std::size_t n = mesh.vertices.size();
-    std::vector<VertexKind> kinds(n, VertexKind::Simple);
-    if (weld.any()) {
-        for (std::size_t v = 0; v < n; ++v) {
-            if (weld.representative[v] == v) continue;
-            kinds[v] = VertexKind::Twin;
-            kinds[weld.representative[v]] = VertexKind::Complex;
+CornerLists gatherCornerLists(std::vector<std::pair<std::uint32_t, std::uint32_t>> vertexCorners, const Weld& weld) {
+    for (auto& [vertex, corner] : vertexCorners)
+        vertex = weld.of(vertex);
+    std::sort(vertexCorners.begin(), vertexCorners.end());
+    CornerLists lists;
+    lists.offsets.push_back(0);
+    for (std::size_t i = 0; i < vertexCorners.size(); ++i) {
+        if (i == 0 || vertexCorners[i].first != vertexCorners[i - 1].first) {
+            if (i != 0) lists.offsets.push_back(std::uint32_t(i));
+            lists.vertices.push_back(vertexCorners[i].first);
         }
+        lists.corners.push_back(vertexCorners[i].second);
     }
-    const std::uint32_t* indices = mesh.indices.data();
-    std::uint32_t next[kLargestSimpleFan], prev[kLargestSimpleFan];
-    for (std::size_t v = 0; v < n; ++v) {
-        if (kinds[v] != VertexKind::Simple) continue;
-        const std::span<const std::uint32_t> fan = fans.of(std::uint32_t(v));
-        if (fan.empty()) {
-            kinds[v] = VertexKind::Unused;
-            continue;
-        }
-        if (fan.size() > kLargestSimpleFan) {
-            kinds[v] = VertexKind::Complex;
-            continue;
-        }
-        const std::uint8_t orientation = triangleFlags[fan[0] / 3] & kOrientPreserving;
-        bool simple = true;
-        for (std::size_t j = 0; j < fan.size() && simple; ++j) {
-            const std::uint32_t c = fan[j], base = c - c % 3;
-            const std::uint8_t flags = triangleFlags[c / 3];
-            simple = (flags & (kDegenerate | kGroupWithAny)) == 0 && (flags & kOrientPreserving) == orientation;
-            next[j] = weld.of(indices[base + (c + 1) % 3]);
-            prev[j] = weld.of(indices[base + (c + 2) % 3]);
-        }
-        if (!simple || !formsOneFan(next, prev, fan.size())) kinds[v] = VertexKind::Complex;
-    }
-    return kinds;
+    if (!vertexCorners.empty()) lists.offsets.push_back(std::uint32_t(vertexCorners.size()));
+    return lists;
 }
 
 } // namespace wrinkle::mikk

@@ -1,9 +1,8 @@
-// The corners around each vertex, in triangle order (MikkTSpace's unit of work: its groups never leave a
-// vertex), and the test that tells the vertices whose frame is one plain angle-weighted sum from those that
-// need the reference's full rules. Internal to core.
+// The corners around a vertex, in triangle order: MikkTSpace's unit of work (its groups never leave a
+// vertex). The test that tells a vertex whose frame is one plain angle-weighted sum, and the corner lists
+// the exact path (mikktspace_exact.h) works on. Internal to core.
 #pragma once
 
-#include "core/mesh.h"
 #include "core/mikktspace_weld.h"
 
 #include <cstdint>
@@ -12,28 +11,27 @@
 
 namespace wrinkle::mikk {
 
-// Corner c is corner c % 3 of triangle c / 3.
-struct Fans {
-    std::vector<std::uint32_t> offsets; // per welded vertex v: its corners are corners[offsets[v], offsets[v + 1])
-    std::vector<std::uint32_t> corners; // ascending within each vertex
+// Larger fans take the exact path.
+inline constexpr std::size_t kLargestSimpleFan = 16; // corner numbers fit four bits
 
-    std::span<const std::uint32_t> of(std::uint32_t v) const {
-        return {corners.data() + offsets[v], corners.data() + offsets[v + 1]};
+// Whether the fan's edges at its vertex pair up one to one (so the reference's greedy pairing has no
+// choice to make) into a single chain or ring of triangles: then the reference makes one group of it.
+// next[j] / prev[j]: the (welded) vertices after and before the fan's vertex in corner j's triangle.
+bool formsOneFan(const std::uint32_t* next, const std::uint32_t* prev, std::size_t k);
+
+// Corner lists per welded vertex, in ascending corner order (corner c is corner c % 3 of triangle c / 3).
+struct CornerLists {
+    std::vector<std::uint32_t> vertices; // welded representatives
+    std::vector<std::uint32_t> offsets;  // vertices.size() + 1
+    std::vector<std::uint32_t> corners;
+
+    std::span<const std::uint32_t> of(std::size_t i) const {
+        return {corners.data() + offsets[i], corners.data() + offsets[i + 1]};
     }
 };
 
-// Every corner under its vertex's representative (a welded twin's corners join its representative's fan).
-Fans gatherFans(const Mesh& mesh, const Weld& weld);
-
-enum class VertexKind : std::uint8_t {
-    Unused,  // no corner: nothing defines a frame
-    Twin,    // welded into another vertex: handled with its representative
-    Simple,  // one group: every corner good, one orientation, edges paired one to one into one fan
-    Complex, // anything else: the reference's rules vertex by vertex
-};
-
-// Per vertex. triangleFlags: mikktspace_triangle.h's flags per triangle.
-std::vector<VertexKind> classifyVertices(const Mesh& mesh, const Weld& weld, const Fans& fans,
-                                         std::span<const std::uint8_t> triangleFlags);
+// Builds the lists from (vertex, corner) pairs of any order: vertices become their representatives, so a
+// vertex's twins share its list.
+CornerLists gatherCornerLists(std::vector<std::pair<std::uint32_t, std::uint32_t>> vertexCorners, const Weld& weld);
 
 } // namespace wrinkle::mikk

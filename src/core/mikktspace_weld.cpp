@@ -1,79 +1,138 @@
-// MikkTSpace's weld (mikktspace_weld.h) as one hash table over the vertices: open addressing, each slot a
-// 32-bit tag of the key's hash beside the vertex index, so that a probe reads the vertex array only on a
-// tag match (a twin, or one collision in 4 billion). The reference sorts corners into a grid instead; the
-// equivalence classes are the same for finite input.
+// MikkTSpace's weld (mikktspace_weld.h): buckets of hashed keys, each welded in a small table. The
+// reference sorts corners into a grid instead; the classes are the same for finite input.
 #include "core/mikktspace_weld.h"
 
+#include "core/mikktspace_scratch.h"
 #include "core/mikktspace_triangle.h"
+#include "core/simd_lanes.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 
 namespace wrinkle::mikk {
 namespace {
 
+// A vertex's key, position, normal and fed uv, as two 4-float vectors straight from its first 32 bytes
+// (which hold exactly those but v) and with -0 made +0, so that bit equality is float equality. Built in
+// registers: assembled in memory 4 bytes at a time and read back as vectors, it stalled on store
+// forwarding (the weld's main cost, measured).
 struct Key {
-    float values[8]; // position, normal, fed uv; -0 made +0 so that bit equality is float equality
-    bool operator==(const Key& other) const { return std::memcmp(values, other.values, sizeof values) == 0; }
+    lanes::Float4 low, high;
+    bool operator==(const Key& other) const {
+        return std::memcmp(&low, &other.low, 16) == 0 && std::memcmp(&high, &other.high, 16) == 0;
+    }
 };
 
+static_assert(offsetof(Vertex, position) == 0 && offsetof(Vertex, normal) == 12 && offsetof(Vertex, uv) == 24,
+              "a key is a vertex's first 8 floats");
+
 bool keyOf(const Vertex& v, bool vGrowsUp, Key& key) {
-    const glm::vec2 uv = fedUv(v.uv, vGrowsUp);
-    const float raw[8] = {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, uv.x, uv.y};
-    for (int i = 0; i < 8; ++i) {
-        if (!std::isfinite(raw[i])) return false;
-        key.values[i] = raw[i] + 0.0f; // -0 + 0 = +0
-    }
-    return true;
+    std::memcpy(&key.low, &v, 16);
+    std::memcpy(&key.high, reinterpret_cast<const char*>(&v) + 16, 16);
+    if (!vGrowsUp) key.high[3] = 1.0f - key.high[3];
+    key.low += 0.0f; // -0 + 0 = +0
+    key.high += 0.0f;
+    const lanes::Float4 finite = (key.low - key.low) + (key.high - key.high); // NaN for an infinity or a NaN
+    return finite[0] == 0.0f && finite[1] == 0.0f && finite[2] == 0.0f && finite[3] == 0.0f;
 }
 
+// Four independent 64-bit products of the key's words (not a chain of eight: its latency was the pass's
+// cost), folded and finished as MurmurHash3's fmix64.
 std::uint64_t hashOf(const Key& key) {
-    std::uint32_t words[8];
-    std::memcpy(words, key.values, sizeof words);
-    std::uint64_t h = 0x9e3779b97f4a7c15ull;
-    for (std::uint32_t w : words)
-        h = (h ^ w) * 0xff51afd7ed558ccdull;
-    return h ^ (h >> 29);
+    using Words = std::uint64_t __attribute__((vector_size(16)));
+    const Words low = Words(key.low), high = Words(key.high);
+    std::uint64_t h = (low[0] * 0x9e3779b97f4a7c15ull) ^ (low[1] * 0xc2b2ae3d27d4eb4full) ^
+                      (high[0] * 0x165667b19e3779f9ull) ^ (high[1] * 0xd6e8feb86659fd93ull);
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    h *= 0xc4ceb9fe1a85ec53ull;
+    return h ^ (h >> 33);
 }
 
-} // namespace
+void link(Weld& weld, std::uint32_t v, std::uint32_t first, std::size_t n) {
+    if (weld.representative.empty()) {
+        weld.representative.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            weld.representative[i] = std::uint32_t(i);
+        weld.twinnedFlags.assign(n, 0);
+    }
+    weld.representative[v] = first;
+    weld.twinnedFlags[v] = weld.twinnedFlags[first] = 1;
+}
 
-Weld weldIdenticalVertices(const Mesh& mesh, bool vGrowsUp) {
-    Weld weld;
-    const std::size_t n = mesh.vertices.size();
-    if (n < 2) return weld;
-    const std::size_t capacity = std::bit_ceil(2 * n);
-    const std::size_t mask = capacity - 1;
-    // Slot: tag (high 32 bits, never 0) and index + 1 (low 32 bits); 0 is empty.
-    std::vector<std::uint64_t> slots(capacity, 0);
-    std::vector<std::uint32_t> representative;
+// Entry: the hash's low 32 bits beside the vertex. The first entry with a key becomes its class's
+// representative (every later twin's probe meets it first).
+std::uint32_t vertexOf(std::uint64_t entry) { return std::uint32_t(entry); }
+std::uint32_t tagOf(std::uint64_t entry) { return std::uint32_t(entry >> 32); }
+
+// Entries into an open-addressing table of entry numbers + 1.
+template <typename Slot>
+void weldEntries(const Mesh& mesh, bool vGrowsUp, const std::uint64_t* entries, std::size_t count,
+                 std::vector<Slot>& table, Weld& weld) {
+    const std::size_t mask = std::bit_ceil(2 * count + 1) - 1;
+    table.assign(mask + 1, 0);
     Key key, other;
-    for (std::size_t v = 0; v < n; ++v) {
-        if (!keyOf(mesh.vertices[v], vGrowsUp, key)) continue;
-        const std::uint64_t h = hashOf(key);
-        const std::uint64_t tag = (h >> 32) | 1u;
-        for (std::size_t s = std::size_t(h) & mask;; s = (s + 1) & mask) {
-            const std::uint64_t slot = slots[s];
-            if (slot == 0) {
-                slots[s] = tag << 32 | std::uint64_t(v + 1);
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::uint32_t tag = tagOf(entries[i]);
+        for (std::size_t s = (tag >> 7) & mask;; s = (s + 1) & mask) {
+            if (table[s] == 0) {
+                table[s] = Slot(i + 1);
                 break;
             }
-            if (slot >> 32 != tag) continue;
-            const auto first = std::uint32_t(slot & 0xffffffffu) - 1;
-            if (keyOf(mesh.vertices[first], vGrowsUp, other) && other == key) {
-                if (representative.empty()) {
-                    representative.resize(n);
-                    for (std::size_t i = 0; i < n; ++i)
-                        representative[i] = std::uint32_t(i);
-                }
-                representative[v] = first;
-                ++weld.twins;
+            const std::uint64_t first = entries[table[s] - 1];
+            if (tagOf(first) != tag) continue;
+            keyOf(mesh.vertices[vertexOf(entries[i])], vGrowsUp, key);
+            keyOf(mesh.vertices[vertexOf(first)], vGrowsUp, other);
+            if (key == other) {
+                link(weld, vertexOf(entries[i]), vertexOf(first), mesh.vertices.size());
                 break;
             }
         }
     }
-    weld.representative = std::move(representative);
+}
+
+} // namespace
+
+Welder::Welder(const Mesh& mesh, bool vGrowsUp, std::size_t usedVertices, Buffers& buffers)
+    : mesh_(mesh), vGrowsUp_(vGrowsUp), buffers_(buffers),
+      bits_(std::clamp(int(std::bit_width(usedVertices)) - 12, 0, 16)) {
+    const std::size_t buckets = std::size_t(1) << bits_, expected = usedVertices / buckets;
+    capacity_ = expected + expected / 2 + 64; // < 65535: 16-bit slots do
+    buffers_.weldEntries.resize(buckets * capacity_);
+    buffers_.weldFill.assign(buckets, 0);
+}
+
+void Welder::add(std::uint32_t v) {
+    Key key;
+    if (overflow_ || !keyOf(mesh_.vertices[v], vGrowsUp_, key)) return;
+    const std::uint64_t h = hashOf(key);
+    const std::size_t b = bits_ == 0 ? 0 : std::size_t(h >> (64 - bits_));
+    std::uint32_t& fill = buffers_.weldFill[b];
+    if (fill == capacity_) overflow_ = true;
+    else buffers_.weldEntries[b * capacity_ + fill++] = (h << 32) | v;
+}
+
+Weld Welder::finish() {
+    Weld weld;
+    std::vector<std::uint64_t>& entries = buffers_.weldEntries;
+    if (overflow_) { // every finite vertex some corner uses, in one table
+        std::vector<std::uint8_t> used(mesh_.vertices.size(), 0);
+        for (std::uint32_t index : mesh_.indices)
+            used[index] = 1;
+        entries.clear();
+        Key key;
+        for (std::size_t v = 0; v < used.size(); ++v)
+            if (used[v] != 0 && keyOf(mesh_.vertices[v], vGrowsUp_, key)) entries.push_back((hashOf(key) << 32) | v);
+        std::vector<std::uint32_t> table;
+        weldEntries(mesh_, vGrowsUp_, entries.data(), entries.size(), table, weld);
+        return weld;
+    }
+    for (std::size_t b = 0; b < buffers_.weldFill.size(); ++b)
+        weldEntries(mesh_, vGrowsUp_, entries.data() + b * capacity_, buffers_.weldFill[b], buffers_.weldTable, weld);
     return weld;
 }
 

@@ -106,4 +106,29 @@ WRINKLE_LANE_INLINE void transposeToFours(const typename Lanes<W>::F (&rows)[4],
             storeQuarter(fours[r], q, &out[4 * q + r]);
 }
 
+inline constexpr float kLanePi = 3.14159265358979f;
+
+// atan2(y, x) for y > 0 within 1e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], unfolded by symmetry).
+template <typename F>
+WRINKLE_LANE_INLINE F approximateAtan2(F y, F x) {
+    F ax = absolute(x);
+    F spread = absolute(ax - y);
+    F r = (ax + y - spread) / (ax + y + spread); // min / max
+    F r2 = r * r;
+    F a = r * (0.9998660f + r2 * (-0.3302995f + r2 * (0.1801410f + r2 * (-0.0851330f + r2 * 0.0208351f))));
+    a = 0.25f * kLanePi + signOf(y - ax) * (0.25f * kLanePi - a); // y > |x|: pi/2 - a
+    return 0.5f * kLanePi + signOf(x) * (a - 0.5f * kLanePi);     // x < 0: pi - a
+}
+
+// 1 / sqrt(x) within 5e-6 relative for normal positive floats: the bit-pattern estimate and two Newton
+// steps (Lomont 2003, "Fast inverse square root"). x below FLT_MIN (a triangle of 1e-19 area) gets a
+// rougher, still finite and positive, weight.
+template <typename F>
+WRINKLE_LANE_INLINE F approximateInverseSqrt(F x) {
+    using U = typename Lanes<sizeof(F) / 4>::U; // unsigned: a degenerate lane's -NaN must not overflow
+    F y = F(0x5f375a86u - (U(x) >> 1));
+    y *= 1.5f - 0.5f * x * y * y;
+    return y * (1.5f - 0.5f * x * y * y);
+}
+
 } // namespace wrinkle::lanes
