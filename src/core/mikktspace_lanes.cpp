@@ -141,7 +141,8 @@ WRINKLE_LANE_INLINE void scatter(const Group<W>& g, const Contributions<W>& c, i
                                                                            : kSeenReversing;
         const auto corner = std::uint32_t(3 * (first + std::size_t(l)));
         for (int k = 0; k < 3; ++k)
-            pool.add(g.index(k, l), corner + std::uint32_t(k), seen, c.add[k][0][l], c.add[k][1][l]);
+            pool.add(g.index(k, l), corner + std::uint32_t(k), g.index((k + 1) % 3, l), g.index((k + 2) % 3, l), seen,
+                     c.add[k][0][l], c.add[k][1][l]);
     }
 }
 
@@ -155,6 +156,7 @@ WRINKLE_LANE_INLINE void sumGroups(const Mesh& mesh, bool vGrowsUp, VertexPool& 
         loadCorners(mesh, group);
         measure(group, vGrowsUp, contributions);
         scatter(group, contributions, lanes, first, pool, flags);
+        pool.flush();
     }
 }
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "core/mesh.h"
+#include "core/mikktspace_fans.h"
 #include "core/mikktspace_weld.h"
 #include "core/simd_lanes.h"
 
@@ -38,10 +39,13 @@ struct alignas(64) VertexBlock {
     lanes::Float4 weighted; // (sum theta u, sum theta * (+1 orientation preserving, else -1))
     lanes::Float4 unit;     // (sum u, sum sin phi * (+1 or -1 likewise); NaN if a corner was unsure)
     std::uint8_t count, seen;
-    std::uint32_t corners[23]; // the first 23 corner ids, ascending (triangle order)
+    // Per corner, in arrival (triangle) order, for the first 13: its id, and the vertices after and before
+    // this one in its triangle (kept here so that the fan test reads no index).
+    std::uint32_t corners[13];
+    std::uint32_t next[13], prev[13];
 };
-static_assert(sizeof(VertexBlock) == 128, "two cache lines");
-inline constexpr std::size_t kBlockCorners = 23;
+static_assert(sizeof(VertexBlock) == 192, "three cache lines");
+inline constexpr std::size_t kBlockCorners = 13;
 
 struct PoolResult {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> complexCorners; // (vertex, corner) for the exact path
@@ -61,25 +65,42 @@ class VertexPool {
         free_.clear();
     }
 
-    // One corner's contribution; frames the vertex when it was its last.
-    WRINKLE_LANE_INLINE void add(std::uint32_t vertex, std::uint32_t corner, std::uint8_t seen,
-                                 const lanes::Float4& weighted, const lanes::Float4& unit) {
+    // One corner's contribution. A vertex's first corner opens its block; its last queues it for flush().
+    WRINKLE_LANE_INLINE void add(std::uint32_t vertex, std::uint32_t corner, std::uint32_t next, std::uint32_t prev,
+                                 std::uint8_t seen, const lanes::Float4& weighted, const lanes::Float4& unit) {
         VertexState& state = states_[vertex];
         if (state.block == 0) state.block = open(vertex);
         VertexBlock& b = blocks_[state.block - 1];
         b.weighted += weighted;
         b.unit += unit;
-        if (b.count < kBlockCorners) b.corners[b.count] = corner;
+        if (b.count < kBlockCorners) b.corners[b.count] = corner, b.next[b.count] = next, b.prev[b.count] = prev;
         b.count = std::uint8_t(b.count + (b.count != 255));
         b.seen |= seen;
-        if (--state.remaining == 0) close(vertex, state);
+        if (--state.remaining == 0) closing_[closingCount_++] = vertex;
     }
+
+    // Welds the vertices opened and frames those completed since the last flush. Called once per group of
+    // triangles (at most kPending corners): out of the SIMD loop, so that its scalar code does not break it
+    // at every vertex.
+    void flush();
+    static constexpr std::size_t kPending = 24;
 
     PoolResult take() { return std::move(result_); }
 
   private:
-    std::uint32_t open(std::uint32_t vertex);
-    void close(std::uint32_t vertex, VertexState& state);
+    WRINKLE_LANE_INLINE std::uint32_t open(std::uint32_t vertex) {
+        opened_[openedCount_++] = vertex;
+        if (free_.empty()) return grow();
+        const std::uint32_t block = free_.back();
+        free_.pop_back();
+        VertexBlock& b = blocks_[block - 1];
+        b.weighted = lanes::Float4{};
+        b.unit = lanes::Float4{};
+        b.count = 0, b.seen = 0;
+        return block;
+    }
+    std::uint32_t grow();
+    void close(std::uint32_t vertex);
 
     Mesh& mesh_;
     Welder& welder_;
@@ -87,6 +108,8 @@ class VertexPool {
     std::vector<VertexBlock>& blocks_;
     std::vector<std::uint32_t>& free_; // block indices + 1
     bool everyVertexExact_;
+    std::uint32_t opened_[kPending], closing_[kPending];
+    std::size_t openedCount_ = 0, closingCount_ = 0;
     PoolResult result_;
 };
 

@@ -99,7 +99,7 @@ void weldEntries(const Mesh& mesh, bool vGrowsUp, const std::uint64_t* entries, 
 
 Welder::Welder(const Mesh& mesh, bool vGrowsUp, std::size_t usedVertices, Buffers& buffers)
     : mesh_(mesh), vGrowsUp_(vGrowsUp), buffers_(buffers),
-      bits_(std::clamp(int(std::bit_width(usedVertices)) - 12, 0, 16)) {
+      bits_(std::clamp(int(std::bit_width(usedVertices)) - 15, 0, 16)) {
     const std::size_t buckets = std::size_t(1) << bits_, expected = usedVertices / buckets;
     capacity_ = expected + expected / 2 + 64; // < 65535: 16-bit slots do
     buffers_.weldEntries.resize(buckets * capacity_);

@@ -24,8 +24,9 @@ struct Weld {
 
 // Welds in two steps, so that the first rides on a pass that reads the vertices anyway: add() hashes a
 // vertex's key (from data just loaded, in cache) into one of 2^b buckets by the hash's top bits (about
-// 4096 entries each: a few hundred sequential write streams); finish() welds each bucket in a table small
-// enough for the first-level cache, comparing keys only where the stored hashes agree. (One table the
+// 32768 entries each: a few dozen sequential write streams, whose open lines stay in cache); finish()
+// welds each bucket in a table small enough for the second-level cache, comparing keys only where the
+// stored hashes agree. (One table the
 // size of the mesh missed the caches at every vertex: 30 of a 1M-vertex build's 140 ms, measured.)
 // Equality is float equality (so -0 welds with +0). A vertex with a NaN or an infinity welds with nothing:
 // the reference's grid over the bounding box does not define what it does with them.
