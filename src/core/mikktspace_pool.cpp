@@ -29,13 +29,16 @@ constexpr float kOppositeMargin = 0.02f;
 // the contributions turns it by at most e / 0.25 (1e-5 here), far below the 0.01 deg the frames must meet;
 // a shorter one (contributions that nearly cancel) is left to the reference's own arithmetic.
 constexpr float kShortestSum = 0.25f;
+// The reference's corner angle is acos of a float dot product of unit vectors, which rounds to exactly 0
+// below about 4e-4 rad: a vertex whose angles sum to less than this may get its zero tangent.
+constexpr float kSmallestWeight = 4e-3f;
 constexpr float kHalfPiSquared = 0.5f * 3.14159265f * 3.14159265f;
 
 float lengthSquared3(const lanes::Float4& v) { return v[0] * v[0] + v[1] * v[1] + v[2] * v[2]; }
 
 bool oneSubgroup(const VertexBlock& b, float sumLengthSquared) {
     const float weight = std::abs(b.weighted[3]);
-    if (!(sumLengthSquared > kShortestSum * kShortestSum * weight * weight && sumLengthSquared > 0.0f)) return false;
+    if (!(sumLengthSquared > kShortestSum * kShortestSum * weight * weight && weight > kSmallestWeight)) return false;
     if (b.count == 1) return b.unit[3] == b.unit[3]; // not NaN
     const float k = float(b.count), unitSum2 = lengthSquared3(b.unit);
     const float spread = std::max(0.0f, (k * k - unitSum2) / (2.0f * k - 1.0f));
