@@ -77,6 +77,9 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
     options.decodeNormalTextures = reads.normalMaps;
     options.decodeMetallicRoughness = reads.metallicRoughness;
     options.regenerateTangents = args.flag("regenerate-tangents");
+    options.tangentRule = args.getChoice("tangents", "mikktspace", {"mikktspace", "per-vertex"}) == "mikktspace"
+                              ? TangentRule::MikkTSpace
+                              : TangentRule::PerVertexAverage;
     options.missingNormals = args.getChoice("missing-normals", "flat", {"flat", "smooth"}) == "smooth"
                                  ? io::MissingNormals::Smooth
                                  : io::MissingNormals::Flat;

@@ -23,7 +23,8 @@ const std::vector<std::string>& sceneOptionNames() {
         "scene",     "tessellation", "light",     "light-color", "intensity",    "ambient",
         "eye",       "target",       "fov",       "base-color",  "metallic",     "roughness",
         "specular",  "shininess",    "texture",   "texture-size", "albedo",      "height",
-        "normal",    "normal-scale", "height-strength", "normal-convention", "camera", "missing-normals"};
+        "normal",    "normal-scale", "height-strength", "normal-convention", "camera", "missing-normals",
+        "tangents"};
     return names;
 }
 
@@ -37,7 +38,10 @@ const char* sceneOptionsHelp() {
   --scene NAME|FILE      sphere (default), torus, plane, cube, or a glTF 2.0 file (.gltf, .glb)
   --tessellation N       rings of the sphere / tube segments of the torus (default 64; 3..2048)
 glTF files:
-  --regenerate-tangents  ignore the file's TANGENTs and build them (angle-weighted, mirrored uvs split)
+  --regenerate-tangents  ignore the file's TANGENTs and build them
+  --tangents RULE        how TANGENTs a file lacks (or --regenerate-tangents drops) are built: mikktspace
+                         (default: MikkTSpace's frames, what normal maps are baked against) or per-vertex
+                         (one angle-weighted sum per vertex and handedness, the procedural scenes' builder)
   --missing-normals M    flat (default, as glTF 2.0 3.7.2.1 requires) or smooth, for meshes without NORMAL
   --camera N             look through the file's camera N (default: frame the scene's bounds)
                          the file's materials are used; --albedo/--normal/--height replace their maps

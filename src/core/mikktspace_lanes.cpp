@@ -83,7 +83,7 @@ WRINKLE_LANE_INLINE void measureTriangles(const Group<W>& g, bool vGrowsUp, type
 // Per corner, with n its normal: the angle between its edges projected into n's plane (atan2 of
 // |n . (e1 x e2)| and the projected edges' dot product: no normalisation needed), u projected and
 // normalised, and the sine of the angle from projected u to projected v, n . (u x v) / (|u_p| |v_p|)
-// (projection keeps the normal component of a cross product), turned by the orientation. A corner whose
+// (projection keeps the normal component of a cross product). A corner whose
 // u, v or an edge lies within 0.6 deg of N, or whose normal is not unit length, gets NaN for the sine
 // (mikktspace_pool.h): there only the reference's own arithmetic decides.
 template <int W>
@@ -100,8 +100,7 @@ WRINKLE_LANE_INLINE void measure(const Group<W>& g, bool vGrowsUp, Contributions
             e1[a] = p[1][a] - p[0][a], e2[a] = p[2][a] - p[0][a];
         face[0] = e1[1] * e2[2] - e1[2] * e2[1], face[1] = e1[2] * e2[0] - e1[0] * e2[2];
         face[2] = e1[0] * e2[1] - e1[1] * e2[0];
-        uv[0] = sign * (u[1] * v[2] - u[2] * v[1]), uv[1] = sign * (u[2] * v[0] - u[0] * v[2]);
-        uv[2] = sign * (u[0] * v[1] - u[1] * v[0]);
+        uv[0] = u[1] * v[2] - u[2] * v[1], uv[1] = u[2] * v[0] - u[0] * v[2], uv[2] = u[0] * v[1] - u[1] * v[0];
     }
     for (int k = 0; k < 3; ++k) {
         const F(&n)[3] = g.normal[k];

@@ -18,9 +18,9 @@ namespace {
 // reference's rounding, 1e-7, could bring down to -1).
 //  - Tangents: for k unit vectors with |sum u| = k - e, two of them at an angle a give
 //    |sum u| <= k - 2 + 2 cos(a/2), so a <= 2 acos(1 - e/2) <= pi sqrt(e/2).
-//  - Bitangents: v is u turned by phi in the plane (one orientation: phi of one sign). If every
-//    sin phi >= s, phi lies within [asin s, pi - asin s], so two bitangents differ by at most
-//    a + pi - 2 asin s <= a + pi - 2 s; and s = 1 - (k - sum sin phi) bounds the smallest sin phi.
+//  - Bitangents: v is u turned by phi in the plane. If every |sin phi| >= s with one sign, phi lies within
+//    [asin s, pi - asin s] (or its negative), so two bitangents differ by at most a + pi - 2 asin s <=
+//    a + pi - 2 s; and s = 1 - (k - |sum sin phi|) bounds the smallest |sin phi| (and, > 0, proves one sign).
 // Both pairs stay 0.02 rad from opposite when 2 s - 0.02 >= pi sqrt(e/2). Without square roots (their
 // latency was most of a vertex's framing): with |sum u| >= k - 1, e = (k^2 - |sum u|^2) / (k + |sum u|)
 // <= (k^2 - |sum u|^2) / (2k - 1). A lone corner has no pair.
@@ -42,7 +42,7 @@ bool oneSubgroup(const VertexBlock& b, float sumLengthSquared) {
     if (b.count == 1) return b.unit[3] == b.unit[3]; // not NaN
     const float k = float(b.count), unitSum2 = lengthSquared3(b.unit);
     const float spread = std::max(0.0f, (k * k - unitSum2) / (2.0f * k - 1.0f));
-    const float slack = 2.0f * (1.0f - (k - b.unit[3])) - kOppositeMargin; // 2 s - margin
+    const float slack = 2.0f * (1.0f - (k - std::abs(b.unit[3]))) - kOppositeMargin; // 2 s - margin
     return unitSum2 >= (k - 1.0f) * (k - 1.0f) && slack >= 0.0f && slack * slack >= kHalfPiSquared * spread;
 }
 
@@ -71,7 +71,7 @@ std::size_t countCorners(const Mesh& mesh, std::vector<VertexState>& states, std
         largest = std::max(largest, indices[i]);
         if (largest < n) ++states[indices[i]].remaining;
     }
-    if (largest >= n) {
+    if (count != 0 && largest >= n) {
         states.clear();
         throw Error("mesh index " + std::to_string(largest) + " is out of range (" + std::to_string(n) + " vertices)");
     }

@@ -37,7 +37,7 @@ enum Seen : std::uint8_t { kSeenPreserving = 1, kSeenReversing = 2, kSeenUnusabl
 // and phi the angle from u to v there:
 struct alignas(64) VertexBlock {
     lanes::Float4 weighted; // (sum theta u, sum theta * (+1 orientation preserving, else -1))
-    lanes::Float4 unit;     // (sum u, sum sin phi * (+1 or -1 likewise); NaN if a corner was unsure)
+    lanes::Float4 unit;     // (sum u, sum sin phi; NaN if a corner was unsure)
     std::uint8_t count, seen;
     // Per corner, in arrival (triangle) order, for the first 13: its id, and the vertices after and before
     // this one in its triangle (kept here so that the fan test reads no index).
