@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mikktspace.h"
 #include "io/gltf_loader.h"
 #include "support/tangent_comparison.h"
 #include "support/test_env.h"
@@ -61,10 +62,6 @@ test::TangentComparison compareFile(const ReferenceCase& c, const GltfScene& can
     for (const GltfPrimitive& p : reference.primitives) {
         EXPECT_EQ(p.tangents, TangentSource::Supplied) << c.name;
         test::TangentComparison r = test::compareCorners(primitive(candidate, p.meshIndex, p.primitiveIndex), *p.mesh, 0.01);
-        std::printf("%s mesh %d primitive %d: %zu samples, mean %.5f max %.5f deg, %zu over 0.01 deg, %zu signs, "
-                    "%zu split mismatches, %zu zero (%zu matched)\n",
-                    c.name, p.meshIndex, p.primitiveIndex, r.samples, r.meanDegrees, r.maxDegrees, r.overTolerance,
-                    r.signDiffers, r.splitMismatches, r.zeroReference, r.zeroMatched);
         total.comparable = total.comparable && r.comparable;
         sum += r.meanDegrees * double(r.samples - r.zeroReference);
         total.samples += r.samples;
@@ -77,6 +74,10 @@ test::TangentComparison compareFile(const ReferenceCase& c, const GltfScene& can
         total.positionMismatches += r.positionMismatches;
     }
     total.meanDegrees = sum / double(std::max<std::size_t>(1, total.samples - total.zeroReference));
+    std::printf("%s: %zu samples, mean %.5f max %.5f deg, %zu over 0.01 deg, %zu signs differ, %zu split "
+                "mismatches, %zu zero-length references (%zu matched)\n",
+                c.name, total.samples, total.meanDegrees, total.maxDegrees, total.overTolerance, total.signDiffers,
+                total.splitMismatches, total.zeroReference, total.zeroMatched);
     return total;
 }
 
@@ -94,6 +95,37 @@ TEST_P(MikkTSpaceReference, EveryCornerMatchesTheReference) {
     EXPECT_EQ(r.signDiffers, 0u);
     EXPECT_EQ(r.splitMismatches, 0u);
     EXPECT_EQ(r.zeroMatched, r.zeroReference);
+}
+
+// Must-fail twin: the per-vertex average builder (the default before MikkTSpace) on the same inputs. Its
+// measured worst differences (mikktspace_reference/README.md): 0.98 deg on the Khronos models, 177 deg at
+// the fan apexes, 57 % of signs against the winding, 12 deg at sharp features, 159 deg and 12 % of signs on
+// degenerate uvs, 180 deg at the mirror centre, 17.6 deg on the displaced sphere. test_lights' flat
+// faces it gets right: there the twin below it shares with every file has to do.
+TEST_P(MikkTSpaceReference, MustFailTwinThePerVertexAverageDiffers) {
+    const ReferenceCase& c = GetParam();
+    if (std::string(c.name) == "test_lights") GTEST_SKIP() << "the per-vertex average agrees on flat faces";
+    const test::TangentComparison r = compareFile(c, load(c.input, c.inputHasTangents, TangentRule::PerVertexAverage));
+    EXPECT_TRUE(r.maxDegrees > 0.5 || r.signDiffers > 0) << "max " << r.maxDegrees << " deg";
+    EXPECT_FALSE(r.matches());
+}
+
+// Must-fail twin: MikkTSpace fed the raw v instead of 1 - v (three.js' convention before it negates w),
+// rebuilt on the reference's own geometry (which welds back to the input): every sign differs where a
+// triangle has uv area.
+TEST_P(MikkTSpaceReference, MustFailTwinTheRawVFlipsTheSigns) {
+    const ReferenceCase& c = GetParam();
+    const GltfScene reference = load(std::string("mikktspace_reference/") + c.reference, false);
+    std::size_t samples = 0, flipped = 0;
+    for (const GltfPrimitive& p : reference.primitives) {
+        Mesh raw = *p.mesh;
+        buildMikkTSpaceFrames(raw, {.uvOrigin = UvOrigin::BottomLeft});
+        const test::TangentComparison r = test::compareCorners(raw, *p.mesh, 0.01);
+        samples += r.samples, flipped += r.signDiffers;
+    }
+    ASSERT_GT(samples, 0u);
+    // Measured: every sample but those of degenerate_uv's zero-area corners (where the raw v keeps w).
+    EXPECT_GT(double(flipped) / double(samples), 0.85) << flipped << " of " << samples;
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, MikkTSpaceReference, ::testing::ValuesIn(kCases),
