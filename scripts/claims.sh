@@ -75,11 +75,15 @@ obj_tan=$(mean_of "$work/normalmap-object.png" "$work/normalmap-tangent.png")
 bump_baked=$(mean_of "$work/bump.png" "$work/normalmap-tangent.png")
 
 echo "claims: tangent frames on the CPU"
-mverts="n/a"
+mverts="n/a" mikk="n/a"
 if [ -x "$build/tests/bench_tangent_frames" ]; then
-  mverts=$("$build/tests/bench_tangent_frames" --benchmark_filter='UvSphere1M$' --benchmark_repetitions=5 \
-    --benchmark_report_aggregates_only=true --benchmark_format=json 2>/dev/null |
-    python3 -c "import json,sys; d=json.load(sys.stdin); print([f\"{b['items_per_second']/1e6:.1f}\" for b in d['benchmarks'] if b['name'].endswith('_median')][0])")
+  tangents_json=$("$build/tests/bench_tangent_frames" --benchmark_filter='(TangentFrames|MikkTSpace)_UvSphere1M$' \
+    --benchmark_repetitions=5 --benchmark_report_aggregates_only=true --benchmark_format=json 2>/dev/null)
+  median_mverts() { # the named benchmark's median, in Mverts/s
+    python3 -c "import json,sys; d=json.loads(sys.argv[1]); print([f\"{b['items_per_second']/1e6:.1f}\" for b in d['benchmarks'] if b['name'] == sys.argv[2] + '_median'][0])" "$tangents_json" "$1"
+  }
+  mverts=$(median_mverts BM_TangentFrames_UvSphere1M)
+  mikk=$(median_mverts BM_MikkTSpace_UvSphere1M)
 fi
 
 {
@@ -116,7 +120,7 @@ fi
   echo
   echo "- object-space vs tangent-space normal mapping (torus, rivets): mean $obj_tan"
   echo "- bump mapping vs the baked normal map of the same height field: mean $bump_baked"
-  echo "- tangent frames, 1M-vertex UV sphere, one thread: $mverts Mverts/s"
+  echo "- tangent frames, 1M-vertex UV sphere, one thread: MikkTSpace (glTF) $mikk Mverts/s, per-vertex average (procedural scenes) $mverts Mverts/s"
   echo
   echo '```'
   cat "$work/bench.txt"

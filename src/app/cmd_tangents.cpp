@@ -1,5 +1,6 @@
-// `wrinkle tangents`: bakes our tangent frames (DESIGN.md "Per-vertex frame", the lecture's UVW^-1 x TriM)
-// into a glTF file as TANGENT attributes (glTF 2.0 §3.7.2.1), so other viewers draw what wrinkle draws.
+// `wrinkle tangents`: bakes MikkTSpace's tangent frames (core/mikktspace.h; per triangle the lecture's
+// UVW^-1 x TriM) into a glTF file as TANGENT attributes (glTF 2.0 §3.7.2.1), so other viewers draw what
+// wrinkle draws, and what the normal maps were baked for.
 // The work is io/gltf_writer; this file is flags and the report line.
 #include <algorithm>
 #include <cstdio>
@@ -16,11 +17,14 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: wrinkle tangents IN.gltf|IN.glb OUT.gltf|OUT.glb [--force]
 
-Rewrites every drawn primitive of a glTF 2.0 model with tangent frames made by wrinkle's builder:
-T = dP/du per triangle (the lecture's UVW^-1 x TriM), summed per vertex weighted by corner angle,
-Gram-Schmidt against N, handedness w = +-1 with the bitangent -dP/dv that glTF's top-left uv origin
-asks for. Vertices whose triangles disagree in handedness (mirrored uvs) are split in two, so the
-output may have more vertices than the input; the report says how many.
+Rewrites every drawn primitive of a glTF 2.0 model with MikkTSpace's tangent frames, the ones normal
+maps are baked against (Blender's convention: uv fed as (u, 1 - v), w kept): T = dP/du per triangle
+(the lecture's UVW^-1 x TriM); per vertex, the triangles grouped by shared edges and uv orientation,
+each one's unit T projected into the plane of N and weighted by its corner angle there; handedness
+w = +-1 from the uv orientation, so that the bitangent w cross(N, T) follows -dP/dv, as glTF's
+top-left uv origin asks. A vertex gets one frame per group, so vertices are split where
+MikkTSpace gives several (mirrored uvs, fans of separate triangles, normals against the winding):
+the output may have more vertices than the input; the report says how many.
 
 Each drawn primitive is written as POSITION, NORMAL, TEXCOORD_0, TANGENT (vec4) and 32-bit indices,
 as a triangle list (strips and fans converted; missing normals made flat). Attributes the rebuilt
@@ -54,8 +58,8 @@ int runTangents(const std::vector<std::string>& argv) {
 
     const io::TangentRewriteReport r = io::writeGltfWithTangents(input, output);
     for (const std::string& warning : r.warnings) std::printf("warning: %s\n", warning.c_str());
-    std::printf("%s -> %s: %zu primitive(s) rewritten, vertices %zu -> %zu (%zu split where uv handedness "
-                "changes)%s\n",
+    std::printf("%s -> %s: %zu primitive(s) rewritten, vertices %zu -> %zu (%zu split where MikkTSpace gives a vertex "
+                "several frames)%s\n",
                 input.string().c_str(), output.string().c_str(), r.primitives, r.verticesBefore, r.verticesAfter,
                 r.splitVertices,
                 r.withoutUvs ? (", " + std::to_string(r.withoutUvs) + " without uvs written without TANGENT").c_str()

@@ -46,11 +46,6 @@ bool oneSubgroup(const VertexBlock& b, float sumLengthSquared) {
     return unitSum2 >= (k - 1.0f) * (k - 1.0f) && slack >= 0.0f && slack * slack >= kHalfPiSquared * spread;
 }
 
-// 1 / sqrt(x) within 5e-6 relative (simd_lanes.h's, one lane).
-float inverseLength(float x) {
-    return lanes::approximateInverseSqrt(lanes::Float4{x, x, x, x})[0];
-}
-
 } // namespace
 
 // Four streams over four quarters of the indices: neighbouring corners mostly share vertices, so a
@@ -110,7 +105,7 @@ void VertexPool::close(std::uint32_t vertex) {
     framed = framed && oneSubgroup(b, lengthSquared);
     framed = framed && (b.count == 1 || formsOneFan(b.next, b.prev, b.count));
     if (framed) {
-        const float inverse = inverseLength(lengthSquared);
+        const float inverse = 1.0f / std::sqrt(lengthSquared); // exactly unit: consumers take dot products
         mesh_.vertices[vertex].tangent = glm::vec4(b.weighted[0] * inverse, b.weighted[1] * inverse,
                                                    b.weighted[2] * inverse, b.weighted[3] > 0.0f ? 1.0f : -1.0f);
     } else if (b.count > kBlockCorners) {

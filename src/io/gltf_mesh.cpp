@@ -1,6 +1,7 @@
 // Mesh primitives (glTF 2.0 §3.7.2): attributes POSITION, NORMAL, TEXCOORD_n and TANGENT into wrinkle::Vertex,
 // topology into a triangle list, tangent frames as the file supplies them (w included) or as our builder
-// makes them (DESIGN.md "Per-vertex frame", tangent_frames.h).
+// makes them: MikkTSpace's (mikktspace.h, DESIGN.md "MikkTSpace is the contract for glTF") unless asked
+// for the per-vertex average (tangent_frames.h).
 #include <cmath>
 #include <cstring>
 #include <unordered_map>

@@ -1,6 +1,7 @@
 // A glTF model written back with our tangent frames (glTF 2.0 §3.7.2.1 TANGENT, §4.4 GLB): every drawn
-// primitive's attributes rebuilt from the Mesh loadGltf converts, TANGENT made by buildTangentFrames (the
-// lecture's UVW^-1 x TriM, DESIGN.md "Per-vertex frame"), so that any viewer draws our frames.
+// primitive's attributes rebuilt from the Mesh loadGltf converts, TANGENT made by buildMikkTSpaceFrames
+// (MikkTSpace's frames, per triangle the lecture's UVW^-1 x TriM; DESIGN.md "MikkTSpace is the contract
+// for glTF"), so that any viewer draws the frames normal maps are baked against.
 #pragma once
 
 #include <cstddef>

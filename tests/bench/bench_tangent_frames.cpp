@@ -1,5 +1,9 @@
-// Tangent frames for ~1M-vertex meshes (issue 3's target: >= 20 Mverts/s single-threaded, split included).
-// Anchors: MikkTSpace 0.36 Mverts/s; a naive accumulate without splitting, BM_NaiveAccumulate below.
+// Tangent frames for ~1M-vertex meshes, one thread: the MikkTSpace builder (core/mikktspace.h, the glTF
+// default; issue 15's target >= 20 Mverts/s, splits included) and the per-vertex average builder
+// (core/tangent_frames.h, the procedural scenes'). Anchors: a naive accumulate without angle weights or
+// splits (BM_NaiveAccumulate below); the reference mikktspace.c itself, which may not live in this
+// repository, is measured on the same mesh by scripts/bench_mikktspace.sh (a driver built outside it).
+#include "core/mikktspace.h"
 #include "core/procedural.h"
 #include "core/tangent_frames.h"
 #include "core/tangent_space.h"
@@ -29,6 +33,42 @@ void BM_TangentFrames_UvSphere1M(benchmark::State& state) {
     reportVertices(state, sphere);
 }
 BENCHMARK(BM_TangentFrames_UvSphere1M)->Unit(benchmark::kMillisecond);
+
+// MikkTSpace on the same sphere: nothing splits there (seam and pole vertices are separate in the mesh),
+// so the mesh stays the same and is rebuilt in place. `Scratch` keeps the build's buffers across
+// iterations, as a loader keeps them across a file's primitives; `FreshBuffers` allocates them every time
+// (their page faults included).
+void BM_MikkTSpace_UvSphere1M(benchmark::State& state) {
+    Mesh sphere = makeUvSphere(kGrid, kGrid);
+    MikkTSpaceScratch scratch;
+    for (auto _ : state) {
+        MikkTSpaceStats stats = buildMikkTSpaceFrames(sphere, {}, &scratch);
+        benchmark::DoNotOptimize(stats);
+    }
+    reportVertices(state, sphere);
+}
+BENCHMARK(BM_MikkTSpace_UvSphere1M)->Unit(benchmark::kMillisecond);
+
+void BM_MikkTSpace_UvSphere1M_FreshBuffers(benchmark::State& state) {
+    Mesh sphere = makeUvSphere(kGrid, kGrid);
+    for (auto _ : state) {
+        MikkTSpaceStats stats = buildMikkTSpaceFrames(sphere);
+        benchmark::DoNotOptimize(stats);
+    }
+    reportVertices(state, sphere);
+}
+BENCHMARK(BM_MikkTSpace_UvSphere1M_FreshBuffers)->Unit(benchmark::kMillisecond);
+
+void BM_MikkTSpace_UvSphere1M_FourLanes(benchmark::State& state) {
+    Mesh sphere = makeUvSphere(kGrid, kGrid);
+    MikkTSpaceScratch scratch;
+    for (auto _ : state) {
+        MikkTSpaceStats stats = buildMikkTSpaceFrames(sphere, {.widestSimd = false}, &scratch);
+        benchmark::DoNotOptimize(stats);
+    }
+    reportVertices(state, sphere);
+}
+BENCHMARK(BM_MikkTSpace_UvSphere1M_FourLanes)->Unit(benchmark::kMillisecond);
 
 // The 4-lane path a CPU without AVX2 takes (same bits).
 void BM_TangentFrames_UvSphere1M_FourLanes(benchmark::State& state) {
@@ -72,6 +112,25 @@ void BM_TangentFrames_MirroredPlane1M(benchmark::State& state) {
 }
 // period 500: one mirror seam in the middle (as makeMirroredStrip); period 1: every column mirrors.
 BENCHMARK(BM_TangentFrames_MirroredPlane1M)->Arg(500)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The same for MikkTSpace: a mirror-seam vertex has two groups, so it takes the exact path.
+void BM_MikkTSpace_MirroredPlane1M(benchmark::State& state) {
+    const Mesh unsplit = mirroredPlane(int(state.range(0)));
+    Mesh mesh;
+    MikkTSpaceScratch scratch;
+    MikkTSpaceStats stats;
+    for (auto _ : state) {
+        state.PauseTiming();
+        mesh = unsplit;
+        state.ResumeTiming();
+        stats = buildMikkTSpaceFrames(mesh, {}, &scratch);
+        benchmark::DoNotOptimize(mesh.vertices.data());
+    }
+    reportVertices(state, unsplit);
+    state.counters["split"] = double(stats.splitVertices);
+    state.counters["exact"] = double(stats.exactVertices);
+}
+BENCHMARK(BM_MikkTSpace_MirroredPlane1M)->Arg(500)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The anchor: sum unnormalised per-triangle T and B per vertex, Gram-Schmidt, w from the summed B.
 // No angle weights, no split, no degenerate guard.

@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/mikktspace.h"
 #include "core/tangent_frames.h"
 #include "io/gltf_loader.h"
 #include "support/test_env.h"
@@ -53,10 +54,12 @@ const Mesh& onlyMesh(const GltfScene& scene) {
     return *scene.primitives.at(0).mesh;
 }
 
-// Measured on NormalTangentMirrorTest (Release and ASan builds, GCC 12): mean 0.0585 deg, max 0.977 deg, every
-// one of the 2770 handednesses agreeing (0 split vertices). Bounds with a margin of about a fifth:
-constexpr double kMeanAngleBound = 0.07;
-constexpr double kMaxAngleBound = 1.1;
+// Measured on NormalTangentMirrorTest with MikkTSpace's frames (GCC 12): mean 0.003 deg, max 0.034 deg (the
+// float acos below resolves no better: Khronos' tangents are MikkTSpace's to 0.0001 deg), every one of the
+// 2770 handednesses agreeing (0 split vertices); the per-vertex average measured 0.0585 / 0.977. Bounds with a
+// margin of about a fifth:
+constexpr double kMeanAngleBound = 0.0036;
+constexpr double kMaxAngleBound = 0.041;
 constexpr double kSignRateBound = 0.999;
 
 bool finite(glm::vec4 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
@@ -224,9 +227,7 @@ TEST(GltfLoader, RegeneratedTangentsAgreeWithTheMirrorTestsSuppliedOnes) {
     // Must-fail twin: the same builder with the lecture's OpenGL uv origin (bitangent = +dP/dv) on glTF uv.
     // T is unchanged, but every handedness flips: the agreement that the test above relies on collapses.
     Mesh wrong = mesh;
-    TangentFrameOptions opengl;
-    opengl.uvOrigin = UvOrigin::BottomLeft;
-    buildTangentFrames(wrong, opengl);
+    buildMikkTSpaceFrames(wrong, {.uvOrigin = UvOrigin::BottomLeft});
     Agreement twin = compareTangents(onlyMesh(supplied), wrong);
     EXPECT_EQ(twin.matched, 2770u);
     const double twinRate = double(twin.signAgree) / double(twin.matched);

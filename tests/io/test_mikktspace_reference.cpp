@@ -102,9 +102,10 @@ TEST_P(MikkTSpaceReference, EveryCornerMatchesTheReference) {
 // the fan apexes, 57 % of signs against the winding, 12 deg at sharp features, 159 deg and 12 % of signs on
 // degenerate uvs, 180 deg at the mirror centre, 17.6 deg on the displaced sphere. test_lights' flat
 // faces it gets right: there the twin below it shares with every file has to do.
-TEST_P(MikkTSpaceReference, MustFailTwinThePerVertexAverageDiffers) {
+class PerVertexAverageDiffers : public ::testing::TestWithParam<ReferenceCase> {};
+
+TEST_P(PerVertexAverageDiffers, MustFailTwinThePerVertexAverageDiffers) {
     const ReferenceCase& c = GetParam();
-    if (std::string(c.name) == "test_lights") GTEST_SKIP() << "the per-vertex average agrees on flat faces";
     const test::TangentComparison r = compareFile(c, load(c.input, c.inputHasTangents, TangentRule::PerVertexAverage));
     EXPECT_TRUE(r.maxDegrees > 0.5 || r.signDiffers > 0) << "max " << r.maxDegrees << " deg";
     EXPECT_FALSE(r.matches());
@@ -129,6 +130,15 @@ TEST_P(MikkTSpaceReference, MustFailTwinTheRawVFlipsTheSigns) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, MikkTSpaceReference, ::testing::ValuesIn(kCases),
+                         [](const auto& tested) { return std::string(tested.param.name); });
+
+std::vector<ReferenceCase> allButFlatFaces() {
+    std::vector<ReferenceCase> cases;
+    for (const ReferenceCase& c : kCases)
+        if (std::string(c.name) != "test_lights") cases.push_back(c);
+    return cases;
+}
+INSTANTIATE_TEST_SUITE_P(Files, PerVertexAverageDiffers, ::testing::ValuesIn(allButFlatFaces()),
                          [](const auto& tested) { return std::string(tested.param.name); });
 
 } // namespace
