@@ -83,7 +83,7 @@ MikkTSpaceStats buildMikkTSpaceFrames(Mesh& mesh, const MikkTSpaceOptions& optio
         mesh.vertices[v].tangent = perpendicularFrame(mesh.vertices[v].normal);
     const bool vGrowsUp = options.uvOrigin == UvOrigin::BottomLeft;
     Welder welder(mesh, vGrowsUp, used, buffers);
-    VertexPool pool(mesh, welder, buffers.states, buffers.blocks, buffers.freeBlocks, options.exactEverywhere);
+    VertexPool pool(mesh, welder, buffers.states, buffers.blocks, options.exactEverywhere);
     std::vector<std::uint8_t> flags =
         sumCorners(mesh, vGrowsUp, pool, options.widestSimd ? CornerLanes::Eight : CornerLanes::Four);
     for (std::uint8_t f : flags) {

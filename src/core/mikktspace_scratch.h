@@ -14,8 +14,7 @@ struct Buffers {
     std::vector<std::uint64_t> weldEntries; // the weld's buckets (mikktspace_weld.cpp) ...
     std::vector<std::uint32_t> weldFill;    // ... how full each is
     std::vector<std::uint16_t> weldTable;   // ... and the table one bucket is welded in
-    std::vector<VertexBlock> blocks;   // the pool's blocks and free list
-    std::vector<std::uint32_t> freeBlocks;
+    std::vector<VertexBlock> blocks;   // the pool's blocks
 };
 
 } // namespace wrinkle::mikk

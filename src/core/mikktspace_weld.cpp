@@ -3,8 +3,6 @@
 #include "core/mikktspace_weld.h"
 
 #include "core/mikktspace_scratch.h"
-#include "core/mikktspace_triangle.h"
-#include "core/simd_lanes.h"
 
 #include <algorithm>
 #include <bit>
@@ -14,44 +12,6 @@
 
 namespace wrinkle::mikk {
 namespace {
-
-// A vertex's key, position, normal and fed uv, as two 4-float vectors straight from its first 32 bytes
-// (which hold exactly those but v) and with -0 made +0, so that bit equality is float equality. Built in
-// registers: assembled in memory 4 bytes at a time and read back as vectors, it stalled on store
-// forwarding (the weld's main cost, measured).
-struct Key {
-    lanes::Float4 low, high;
-    bool operator==(const Key& other) const {
-        return std::memcmp(&low, &other.low, 16) == 0 && std::memcmp(&high, &other.high, 16) == 0;
-    }
-};
-
-static_assert(offsetof(Vertex, position) == 0 && offsetof(Vertex, normal) == 12 && offsetof(Vertex, uv) == 24,
-              "a key is a vertex's first 8 floats");
-
-bool keyOf(const Vertex& v, bool vGrowsUp, Key& key) {
-    std::memcpy(&key.low, &v, 16);
-    std::memcpy(&key.high, reinterpret_cast<const char*>(&v) + 16, 16);
-    if (!vGrowsUp) key.high[3] = 1.0f - key.high[3];
-    key.low += 0.0f; // -0 + 0 = +0
-    key.high += 0.0f;
-    const lanes::Float4 finite = (key.low - key.low) + (key.high - key.high); // NaN for an infinity or a NaN
-    return finite[0] == 0.0f && finite[1] == 0.0f && finite[2] == 0.0f && finite[3] == 0.0f;
-}
-
-// Four independent 64-bit products of the key's words (not a chain of eight: its latency was the pass's
-// cost), folded and finished as MurmurHash3's fmix64.
-std::uint64_t hashOf(const Key& key) {
-    using Words = std::uint64_t __attribute__((vector_size(16)));
-    const Words low = Words(key.low), high = Words(key.high);
-    std::uint64_t h = (low[0] * 0x9e3779b97f4a7c15ull) ^ (low[1] * 0xc2b2ae3d27d4eb4full) ^
-                      (high[0] * 0x165667b19e3779f9ull) ^ (high[1] * 0xd6e8feb86659fd93ull);
-    h ^= h >> 33;
-    h *= 0xff51afd7ed558ccdull;
-    h ^= h >> 33;
-    h *= 0xc4ceb9fe1a85ec53ull;
-    return h ^ (h >> 33);
-}
 
 void link(Weld& weld, std::uint32_t v, std::uint32_t first, std::size_t n) {
     if (weld.representative.empty()) {
@@ -104,17 +64,11 @@ Welder::Welder(const Mesh& mesh, bool vGrowsUp, std::size_t usedVertices, Buffer
     capacity_ = expected + expected / 2 + 64; // < 65535: 16-bit slots do
     buffers_.weldEntries.resize(buckets * capacity_);
     buffers_.weldFill.assign(buckets, 0);
+    entries_ = buffers_.weldEntries.data();
+    fill_ = buffers_.weldFill.data();
 }
 
-void Welder::add(std::uint32_t v) {
-    Key key;
-    if (overflow_ || !keyOf(mesh_.vertices[v], vGrowsUp_, key)) return;
-    const std::uint64_t h = hashOf(key);
-    const std::size_t b = bits_ == 0 ? 0 : std::size_t(h >> (64 - bits_));
-    std::uint32_t& fill = buffers_.weldFill[b];
-    if (fill == capacity_) overflow_ = true;
-    else buffers_.weldEntries[b * capacity_ + fill++] = (h << 32) | v;
-}
+void Welder::overflowed() { overflow_ = true; }
 
 Weld Welder::finish() {
     Weld weld;
