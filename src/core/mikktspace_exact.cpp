@@ -6,6 +6,7 @@
 #include "core/mikktspace_exact.h"
 
 #include "core/mikktspace_triangle.h"
+#include "core/tangent_frames.h"
 
 #include <algorithm>
 #include <cmath>
@@ -158,37 +159,96 @@ Member memberOf(const ExactInput& in, const Fan& fan, std::size_t j, glm::vec3 n
     return m;
 }
 
+// The members a member's subgroup leaves out: those whose projected tangent or bitangent has a float
+// cosine of -1 or less with its own (the reference's test; group-with-any members never leave). Small
+// groups compare every pair, as the reference does; in a large one (a cone apex shared by thousands of
+// triangles) the pairing is quadratic, so candidates come from the members sorted by direction in the
+// plane: a float cosine of -1 needs the two within 6e-4 rad of opposite, so those within 2e-3 are checked
+// with the reference's test and the others cannot fail it.
+std::vector<std::vector<std::uint32_t>> exclusions(const std::vector<Member>& members, glm::vec3 n) {
+    const std::size_t m = members.size();
+    std::vector<std::vector<std::uint32_t>> out(m);
+    auto leaves = [&](std::size_t f, std::size_t t) {
+        const Member &a = members[f], &b = members[t];
+        return !(a.groupWithAny || b.groupWithAny || f == t ||
+                 (dotInOrder(a.tangent, b.tangent) > kThresholdCos && dotInOrder(a.bitangent, b.bitangent) > kThresholdCos));
+    };
+    if (m <= 256) {
+        for (std::size_t f = 0; f < m; ++f)
+            for (std::size_t t = 0; t < m; ++t)
+                if (leaves(f, t)) out[f].push_back(std::uint32_t(t));
+        return out;
+    }
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(n)), e1 = glm::dvec3(anyPerpendicular(glm::vec3(axis))),
+                     e2 = glm::cross(axis, e1);
+    constexpr double kPi = 3.14159265358979323846, kWindow = 2e-3;
+    for (int which = 0; which < 2; ++which) {
+        std::vector<std::pair<double, std::uint32_t>> byAngle;
+        for (std::size_t i = 0; i < m; ++i) {
+            const glm::dvec3 v(which == 0 ? members[i].tangent : members[i].bitangent);
+            if (members[i].groupWithAny || glm::length(v) < 0.5) continue; // its cosines stay far above -1
+            byAngle.emplace_back(std::atan2(glm::dot(v, e2), glm::dot(v, e1)), std::uint32_t(i));
+        }
+        std::sort(byAngle.begin(), byAngle.end());
+        for (const auto& [angle, f] : byAngle) {
+            const double opposite = angle > 0.0 ? angle - kPi : angle + kPi;
+            for (double centre : {opposite - 2 * kPi, opposite, opposite + 2 * kPi}) {
+                auto it = std::lower_bound(byAngle.begin(), byAngle.end(), std::make_pair(centre - kWindow, 0u));
+                for (; it != byAngle.end() && it->first <= centre + kWindow; ++it)
+                    if (leaves(f, it->second)) out[f].push_back(it->second);
+            }
+        }
+    }
+    for (auto& e : out) { // a pair may have come up for both vectors
+        std::sort(e.begin(), e.end());
+        e.erase(std::unique(e.begin(), e.end()), e.end());
+    }
+    return out;
+}
+
 // EvalTspace over the members not excluded, in triangle order: the angle-weighted sum of unit tangents,
 // normalised unless it came to nothing.
-glm::vec3 sumOfMembers(const std::vector<Member>& members, const std::vector<std::uint8_t>& excluded) {
+glm::vec3 sumOfMembers(const std::vector<Member>& members, const std::vector<std::uint32_t>& excluded) {
     glm::vec3 sum(0.0f);
-    for (std::size_t i = 0; i < members.size(); ++i)
-        if (!members[i].groupWithAny && excluded[i] == 0) sum = sum + scaled(members[i].angle, members[i].tangent);
+    auto next = excluded.begin();
+    for (std::size_t i = 0; i < members.size(); ++i) {
+        if (next != excluded.end() && *next == i) {
+            ++next;
+            continue;
+        }
+        if (!members[i].groupWithAny) sum = sum + scaled(members[i].angle, members[i].tangent);
+    }
     return anyNotZero(sum) ? normalisedInOrder(sum) : sum;
 }
 
-// GenerateTSpaces for one group: member f's subgroup is every member whose projected tangent and
-// bitangent both have a cosine above -1 with f's (group-with-any members always join); each distinct
-// subgroup gets its own frame.
-void frameGroup(const std::vector<Member>& members, bool preserving, std::vector<glm::vec4>& frames) {
-    struct Subgroup {
-        std::vector<std::uint8_t> excluded;
-        glm::vec4 frame;
-    };
-    std::vector<Subgroup> subgroups;
-    std::vector<std::uint8_t> excluded(members.size());
+// GenerateTSpaces for one group: member f's subgroup is every member but its exclusions; each distinct
+// subgroup gets its own frame, summed in the reference's order (where the members nearly cancel, as around
+// a disc, the reference's own float rounding decides the direction, so only its order reproduces it).
+// Past 2e7 additions (a group of thousands of exactly opposite pairs) each further subgroup is the whole
+// group's sum less its exclusions, in double: time linear in the group, the frame as exact as the
+// reference's rounding lets it be.
+void frameGroup(const std::vector<Member>& members, glm::vec3 n, bool preserving, std::vector<glm::vec4>& frames) {
+    const std::vector<std::vector<std::uint32_t>> leaveOut = exclusions(members, n);
+    const float w = preserving ? 1.0f : -1.0f;
+    std::vector<std::pair<const std::vector<std::uint32_t>*, glm::vec4>> subgroups;
+    glm::dvec3 total(0.0);
+    for (const Member& member : members)
+        if (!member.groupWithAny) total += double(member.angle) * glm::dvec3(member.tangent);
     for (std::size_t f = 0; f < members.size(); ++f) {
-        for (std::size_t t = 0; t < members.size(); ++t) {
-            const Member &a = members[f], &b = members[t];
-            const bool joins = a.groupWithAny || b.groupWithAny || f == t ||
-                               (dotInOrder(a.tangent, b.tangent) > kThresholdCos &&
-                                dotInOrder(a.bitangent, b.bitangent) > kThresholdCos);
-            excluded[t] = joins ? 0 : 1;
+        auto same = std::find_if(subgroups.begin(), subgroups.end(), [&](const auto& s) { return *s.first == leaveOut[f]; });
+        if (same == subgroups.end()) {
+            glm::vec3 frame;
+            if (double(subgroups.size()) * double(members.size()) < 2e7) {
+                frame = sumOfMembers(members, leaveOut[f]);
+            } else {
+                glm::dvec3 sum = total;
+                for (std::uint32_t t : leaveOut[f])
+                    if (!members[t].groupWithAny) sum -= double(members[t].angle) * glm::dvec3(members[t].tangent);
+                frame = glm::length(sum) > 0.0 ? glm::vec3(glm::normalize(sum)) : glm::vec3(0.0f);
+            }
+            same = subgroups.insert(subgroups.end(), {&leaveOut[f], glm::vec4(frame, w)});
         }
-        auto same = std::find_if(subgroups.begin(), subgroups.end(), [&](const Subgroup& s) { return s.excluded == excluded; });
-        if (same == subgroups.end())
-            same = subgroups.insert(subgroups.end(), {excluded, glm::vec4(sumOfMembers(members, excluded), preserving ? 1.0f : -1.0f)});
-        frames[members[f].fanIndex] = same->frame;
+        frames[members[f].fanIndex] = same->second;
     }
 }
 
@@ -203,7 +263,7 @@ void frameFan(const ExactInput& in, const Fan& fan, ExactFrames& out) {
         members.clear();
         for (std::size_t j = 0; j < k; ++j)
             if (fan.corners[j].group == std::int32_t(g)) members.push_back(memberOf(in, fan, j, n));
-        frameGroup(members, fan.groupPreserving[g], frames);
+        frameGroup(members, n, fan.groupPreserving[g], frames);
     }
     // DegenEpilogue: a degenerate triangle's corner copies the first good corner of its vertex.
     const auto firstGood = std::find_if(fan.corners.begin(), fan.corners.end(), [](const FanCorner& c) { return c.good; });
