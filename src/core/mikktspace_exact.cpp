@@ -9,8 +9,11 @@
 #include "core/tangent_frames.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <set>
 
 namespace wrinkle::mikk {
 namespace {
@@ -81,13 +84,18 @@ void pairEdges(Fan& fan) {
         std::size_t end = first;
         while (end < edges.size() && edges[end].other == edges[first].other)
             ++end;
+        // The first later free edge of the other direction, found by one forward cursor per direction:
+        // the edges before it are paired or not later, so the greedy stays linear where thousands of
+        // triangles share one edge.
+        std::size_t cursor[2] = {first, first};
         for (std::size_t i = first; i < end; ++i) {
             if (slot(edges[i]) >= 0) continue;
-            for (std::size_t j = i + 1; j < end; ++j) {
-                if (edges[j].outgoing == edges[i].outgoing || slot(edges[j]) >= 0) continue;
-                slot(edges[i]) = std::int32_t(edges[j].corner), slot(edges[j]) = std::int32_t(edges[i].corner);
-                break;
-            }
+            std::size_t& j = cursor[edges[i].outgoing ? 0 : 1]; // the other direction's cursor
+            j = std::max(j, i + 1);
+            while (j < end && (edges[j].outgoing == edges[i].outgoing || slot(edges[j]) >= 0))
+                ++j;
+            if (j == end) continue;
+            slot(edges[i]) = std::int32_t(edges[j].corner), slot(edges[j]) = std::int32_t(edges[i].corner);
         }
         first = end;
     }
@@ -230,12 +238,12 @@ glm::vec3 sumOfMembers(const std::vector<Member>& members, const std::vector<std
 void frameGroup(const std::vector<Member>& members, glm::vec3 n, bool preserving, std::vector<glm::vec4>& frames) {
     const std::vector<std::vector<std::uint32_t>> leaveOut = exclusions(members, n);
     const float w = preserving ? 1.0f : -1.0f;
-    std::vector<std::pair<const std::vector<std::uint32_t>*, glm::vec4>> subgroups;
+    std::map<std::vector<std::uint32_t>, glm::vec4> subgroups; // exclusions -> frame
     glm::dvec3 total(0.0);
     for (const Member& member : members)
         if (!member.groupWithAny) total += double(member.angle) * glm::dvec3(member.tangent);
     for (std::size_t f = 0; f < members.size(); ++f) {
-        auto same = std::find_if(subgroups.begin(), subgroups.end(), [&](const auto& s) { return *s.first == leaveOut[f]; });
+        auto same = subgroups.find(leaveOut[f]);
         if (same == subgroups.end()) {
             glm::vec3 frame;
             if (double(subgroups.size()) * double(members.size()) < 2e7) {
@@ -246,7 +254,7 @@ void frameGroup(const std::vector<Member>& members, glm::vec3 n, bool preserving
                     if (!members[t].groupWithAny) sum -= double(members[t].angle) * glm::dvec3(members[t].tangent);
                 frame = glm::length(sum) > 0.0 ? glm::vec3(glm::normalize(sum)) : glm::vec3(0.0f);
             }
-            same = subgroups.insert(subgroups.end(), {&leaveOut[f], glm::vec4(frame, w)});
+            same = subgroups.emplace(leaveOut[f], glm::vec4(frame, w)).first;
         }
         frames[members[f].fanIndex] = same->second;
     }
@@ -272,18 +280,16 @@ void frameFan(const ExactInput& in, const Fan& fan, ExactFrames& out) {
         frames[j] = frames[std::size_t(&source - fan.corners.data())];
         out.unreachedCorners += source.group < 0 ? 1 : 0;
     }
-    struct Placed {
-        std::uint32_t input, vertex;
-        glm::vec4 frame;
-    };
-    std::vector<Placed> placed;
+    // (input vertex, the frame's bits) -> the vertex that carries it; the inputs that have one already.
+    std::map<std::pair<std::uint32_t, std::array<std::uint32_t, 4>>, std::uint32_t> placed;
+    std::set<std::uint32_t> seenInputs;
     for (std::size_t j = 0; j < k; ++j) {
         const std::uint32_t corner = fan.corners[j].corner, input = in.mesh.indices[corner];
-        auto same = std::find_if(placed.begin(), placed.end(), [&](const Placed& p) {
-            return p.input == input && std::memcmp(&p.frame, &frames[j], sizeof p.frame) == 0;
-        });
-        if (same == placed.end()) {
-            const bool first = std::none_of(placed.begin(), placed.end(), [&](const Placed& p) { return p.input == input; });
+        std::array<std::uint32_t, 4> bits;
+        std::memcpy(bits.data(), &frames[j], sizeof bits);
+        auto [same, isNew] = placed.emplace(std::make_pair(input, bits), input);
+        if (isNew) {
+            const bool first = seenInputs.insert(input).second;
             std::uint32_t vertex = input;
             if (first) {
                 in.mesh.vertices[input].tangent = frames[j];
@@ -294,9 +300,9 @@ void frameFan(const ExactInput& in, const Fan& fan, ExactFrames& out) {
                 out.copySource.push_back(input);
             }
             out.zeroTangents += !anyNotZero(glm::vec3(frames[j]));
-            same = placed.insert(placed.end(), {input, vertex, frames[j]});
+            same->second = vertex;
         }
-        if (same->vertex != input) out.rewrites.emplace_back(corner, same->vertex);
+        if (same->second != input) out.rewrites.emplace_back(corner, same->second);
     }
 }
 
