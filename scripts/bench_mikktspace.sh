@@ -78,29 +78,25 @@ void BM_ReferenceMikkTSpace_UvSphere1M(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceMikkTSpace_UvSphere1M)->Unit(benchmark::kMillisecond);
 
-void BM_Wrinkle_MikkTSpace_UvSphere1M(benchmark::State& state) {
+template <typename Build>
+void wrinkleOnTheSphere(benchmark::State& state, Build build) {
     Mesh sphere = makeUvSphere(1000, 1000);
-    MikkTSpaceScratch scratch;
     for (auto _ : state)
-        benchmark::DoNotOptimize(buildMikkTSpaceFrames(sphere, {}, &scratch));
+        build(sphere);
     reportVertices(state, sphere);
+}
+void BM_Wrinkle_MikkTSpace_UvSphere1M(benchmark::State& state) {
+    MikkTSpaceScratch scratch;
+    wrinkleOnTheSphere(state, [&](Mesh& m) { benchmark::DoNotOptimize(buildMikkTSpaceFrames(m, {}, &scratch)); });
+}
+void BM_Wrinkle_MikkTSpace_UvSphere1M_FreshBuffers(benchmark::State& state) {
+    wrinkleOnTheSphere(state, [](Mesh& m) { benchmark::DoNotOptimize(buildMikkTSpaceFrames(m)); });
+}
+void BM_Wrinkle_PerVertexAverage_UvSphere1M(benchmark::State& state) {
+    wrinkleOnTheSphere(state, [](Mesh& m) { benchmark::DoNotOptimize(buildTangentFrames(m)); });
 }
 BENCHMARK(BM_Wrinkle_MikkTSpace_UvSphere1M)->Unit(benchmark::kMillisecond);
-
-void BM_Wrinkle_MikkTSpace_UvSphere1M_FreshBuffers(benchmark::State& state) {
-    Mesh sphere = makeUvSphere(1000, 1000);
-    for (auto _ : state)
-        benchmark::DoNotOptimize(buildMikkTSpaceFrames(sphere));
-    reportVertices(state, sphere);
-}
 BENCHMARK(BM_Wrinkle_MikkTSpace_UvSphere1M_FreshBuffers)->Unit(benchmark::kMillisecond);
-
-void BM_Wrinkle_PerVertexAverage_UvSphere1M(benchmark::State& state) {
-    Mesh sphere = makeUvSphere(1000, 1000);
-    for (auto _ : state)
-        benchmark::DoNotOptimize(buildTangentFrames(sphere));
-    reportVertices(state, sphere);
-}
 BENCHMARK(BM_Wrinkle_PerVertexAverage_UvSphere1M)->Unit(benchmark::kMillisecond);
 
 } // namespace

@@ -135,15 +135,11 @@ WRINKLE_LANE_INLINE void scatter(const Group<W>& g, const Contributions<W>& c, i
 template <int W>
 WRINKLE_LANE_INLINE void accumulateGroups(const Mesh& mesh, bool vGrowsUp, CornerSums& sums) {
     ScatterTargets targets(sums);
-    Group<W> group{};
     Contributions<W> contributions;
-    for (std::size_t first = 0; first < mesh.triangleCount(); first += W) {
-        const int lanes = int(std::min<std::size_t>(mesh.triangleCount() - first, W));
-        loadIndices(mesh, first, lanes, group);
-        loadCorners(mesh, group);
+    forEachTriangleGroup<W>(mesh, [&](const Group<W>& group, int lanes, std::size_t first) WRINKLE_LANE_LAMBDA {
         measure(group, vGrowsUp, contributions);
         scatter(group, contributions, lanes, first, targets);
-    }
+    });
 }
 
 void accumulateFourLanes(const Mesh& mesh, bool vGrowsUp, CornerSums& sums) {

@@ -147,16 +147,12 @@ WRINKLE_LANE_INLINE void scatter(const Group<W>& g, const Contributions<W>& c, i
 
 template <int W>
 WRINKLE_LANE_INLINE void sumGroups(const Mesh& mesh, bool vGrowsUp, VertexPool& pool, std::uint8_t* flags) {
-    Group<W> group{};
     Contributions<W> contributions;
-    for (std::size_t first = 0; first < mesh.triangleCount(); first += W) {
-        const int lanes = int(std::min<std::size_t>(mesh.triangleCount() - first, W));
-        loadIndices(mesh, first, lanes, group);
-        loadCorners(mesh, group);
+    forEachTriangleGroup<W>(mesh, [&](const Group<W>& group, int lanes, std::size_t first) WRINKLE_LANE_LAMBDA {
         measure(group, vGrowsUp, contributions);
         scatter(group, contributions, lanes, first, pool, flags);
         pool.flush();
-    }
+    });
 }
 
 void sumFourLanes(const Mesh& mesh, bool vGrowsUp, VertexPool& pool, std::uint8_t* flags) {

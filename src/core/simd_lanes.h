@@ -15,6 +15,8 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 #define WRINKLE_LANE_INLINE [[gnu::always_inline]] inline
+// The same for a lambda (after its parameters): forced inline, its body compiles for its caller's target.
+#define WRINKLE_LANE_LAMBDA __attribute__((always_inline))
 
 namespace wrinkle::lanes {
 

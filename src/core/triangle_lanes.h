@@ -7,6 +7,7 @@
 #include "core/mesh.h"
 #include "core/simd_lanes.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -71,6 +72,20 @@ WRINKLE_LANE_INLINE void loadCorners(const Mesh& mesh, Group<W>& g) {
         transposeQuads<W>(tail, columns);
         g.normal[k][1] = columns[0], g.normal[k][2] = columns[1];
         g.uv[k][0] = columns[2], g.uv[k][1] = columns[3];
+    }
+}
+
+// Calls step(group, lanes, first) for every group of W triangles [first, first + lanes), its indices
+// checked and its corners loaded. `step` is a lambda marked always_inline: so inlined, its body compiles
+// for the caller's target (an ordinary call would be built for the baseline).
+template <int W, typename Step>
+WRINKLE_LANE_INLINE void forEachTriangleGroup(const Mesh& mesh, Step&& step) {
+    Group<W> group{};
+    for (std::size_t first = 0; first < mesh.triangleCount(); first += W) {
+        const int lanes = int(std::min<std::size_t>(mesh.triangleCount() - first, W));
+        loadIndices(mesh, first, lanes, group);
+        loadCorners(mesh, group);
+        step(static_cast<const Group<W>&>(group), lanes, first);
     }
 }
 

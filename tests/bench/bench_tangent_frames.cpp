@@ -35,39 +35,22 @@ void BM_TangentFrames_UvSphere1M(benchmark::State& state) {
 BENCHMARK(BM_TangentFrames_UvSphere1M)->Unit(benchmark::kMillisecond);
 
 // MikkTSpace on the same sphere: nothing splits there (seam and pole vertices are separate in the mesh),
-// so the mesh stays the same and is rebuilt in place. `Scratch` keeps the build's buffers across
-// iterations, as a loader keeps them across a file's primitives; `FreshBuffers` allocates them every time
-// (their page faults included).
-void BM_MikkTSpace_UvSphere1M(benchmark::State& state) {
+// so the mesh stays the same and is rebuilt in place. The kept scratch is a loader's, kept across a file's
+// primitives; FreshBuffers allocates them every build (their page faults included).
+void mikkTSpaceOnTheSphere(benchmark::State& state, MikkTSpaceOptions options, bool keepBuffers) {
     Mesh sphere = makeUvSphere(kGrid, kGrid);
     MikkTSpaceScratch scratch;
-    for (auto _ : state) {
-        MikkTSpaceStats stats = buildMikkTSpaceFrames(sphere, {}, &scratch);
-        benchmark::DoNotOptimize(stats);
-    }
+    for (auto _ : state)
+        benchmark::DoNotOptimize(buildMikkTSpaceFrames(sphere, options, keepBuffers ? &scratch : nullptr));
     reportVertices(state, sphere);
+}
+void BM_MikkTSpace_UvSphere1M(benchmark::State& state) { mikkTSpaceOnTheSphere(state, {}, true); }
+void BM_MikkTSpace_UvSphere1M_FreshBuffers(benchmark::State& state) { mikkTSpaceOnTheSphere(state, {}, false); }
+void BM_MikkTSpace_UvSphere1M_FourLanes(benchmark::State& state) {
+    mikkTSpaceOnTheSphere(state, {.widestSimd = false}, true);
 }
 BENCHMARK(BM_MikkTSpace_UvSphere1M)->Unit(benchmark::kMillisecond);
-
-void BM_MikkTSpace_UvSphere1M_FreshBuffers(benchmark::State& state) {
-    Mesh sphere = makeUvSphere(kGrid, kGrid);
-    for (auto _ : state) {
-        MikkTSpaceStats stats = buildMikkTSpaceFrames(sphere);
-        benchmark::DoNotOptimize(stats);
-    }
-    reportVertices(state, sphere);
-}
 BENCHMARK(BM_MikkTSpace_UvSphere1M_FreshBuffers)->Unit(benchmark::kMillisecond);
-
-void BM_MikkTSpace_UvSphere1M_FourLanes(benchmark::State& state) {
-    Mesh sphere = makeUvSphere(kGrid, kGrid);
-    MikkTSpaceScratch scratch;
-    for (auto _ : state) {
-        MikkTSpaceStats stats = buildMikkTSpaceFrames(sphere, {.widestSimd = false}, &scratch);
-        benchmark::DoNotOptimize(stats);
-    }
-    reportVertices(state, sphere);
-}
 BENCHMARK(BM_MikkTSpace_UvSphere1M_FourLanes)->Unit(benchmark::kMillisecond);
 
 // The 4-lane path a CPU without AVX2 takes (same bits).
