@@ -1,10 +1,12 @@
 // Mesh primitives (glTF 2.0 §3.7.2): attributes POSITION, NORMAL, TEXCOORD_n and TANGENT into wrinkle::Vertex,
 // topology into a triangle list, tangent frames as the file supplies them (w included) or as our builder
-// makes them (DESIGN.md "Per-vertex frame", tangent_frames.h).
+// makes them: MikkTSpace's (mikktspace.h, DESIGN.md "MikkTSpace is the contract for glTF") unless asked
+// for the per-vertex average (tangent_frames.h).
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
 
+#include "core/mikktspace.h"
 #include "core/tangent_frames.h"
 #include "io/gltf_convert.h"
 
@@ -258,7 +260,8 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
         mesh->hasTangents = true;
         out.tangents = TangentSource::Supplied;
     } else {
-        out.splitVertices = buildTangentFrames(*mesh).splitVertices;
+        out.splitVertices = options.tangentRule == TangentRule::MikkTSpace ? buildMikkTSpaceFrames(*mesh).splitVertices
+                                                                             : buildTangentFrames(*mesh).splitVertices;
         out.tangents = mesh->hasUvs ? TangentSource::Generated : TangentSource::None;
     }
     out.mesh = std::move(mesh);
