@@ -151,17 +151,19 @@ std::vector<std::size_t> applySuppliedTangents(Mesh& mesh, const std::vector<flo
     return bad;
 }
 
-// The vertices in `bad` get the frame the builder makes for them; the file's other tangents stay. The
-// builder runs on a copy (it may split vertices there): each repaired vertex takes its own index's frame.
-void repairTangents(Mesh& mesh, const std::vector<std::size_t>& bad) {
+// The vertices in `bad` get the frame the loader's builder (MikkTSpace unless asked otherwise) makes for
+// them; the file's other tangents stay. The builder runs on a copy (it may split vertices there, appending the
+// copies): each repaired vertex takes its own index's frame.
+void repairTangents(Mesh& mesh, const std::vector<std::size_t>& bad, TangentRule rule) {
     Mesh rebuilt = mesh;
-    buildTangentFrames(rebuilt);
+    if (rule == TangentRule::MikkTSpace) buildMikkTSpaceFrames(rebuilt);
+    else buildTangentFrames(rebuilt);
     for (std::size_t i : bad) mesh.vertices[i].tangent = rebuilt.vertices[i].tangent;
 }
 
 // Supplied TANGENT: kept where usable, repaired vertex by vertex where not; false when none was usable
 // (then the caller rebuilds them all).
-bool useSuppliedTangents(Mesh& mesh, const std::vector<float>& t, const std::string& what,
+bool useSuppliedTangents(Mesh& mesh, const std::vector<float>& t, TangentRule rule, const std::string& what,
                          std::vector<std::string>& warnings) {
     std::vector<std::size_t> bad = applySuppliedTangents(mesh, t);
     if (bad.empty()) return true;
@@ -171,7 +173,7 @@ bool useSuppliedTangents(Mesh& mesh, const std::vector<float>& t, const std::str
                            "than +-1; all its tangents are rebuilt");
         return false;
     }
-    repairTangents(mesh, bad);
+    repairTangents(mesh, bad, rule);
     warnings.push_back(what + ": " + count + " TANGENT values are zero-length, non-finite or have w other than "
                        "+-1; those vertices' frames are rebuilt, the file's other tangents are kept");
     return true;
@@ -254,7 +256,7 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
     if (tangent.accessor >= 0 && !options.regenerateTangents) {
         if (normal.accessor < 0)
             warnings.push_back(what + ": TANGENT without NORMAL is ignored (glTF 3.7.2.1); tangents are rebuilt");
-        else supplied = useSuppliedTangents(*mesh, tangent.values, what, warnings);
+        else supplied = useSuppliedTangents(*mesh, tangent.values, options.tangentRule, what, warnings);
     }
     if (supplied) {
         mesh->hasTangents = true;
