@@ -11,6 +11,7 @@ packages=(
   libopenimageio-dev openimageio-tools libpng-dev libturbojpeg0-dev libdeflate-dev libfftw3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth fonts-dejavu-core
+  clang # scripts/fuzz.sh: libFuzzer (-fsanitize=fuzzer), the fuzz preset only
 )
 
 missing=()

@@ -38,6 +38,11 @@ wrinkle_test_suite(wrinkle_core_tests core wrinkle_core)
 wrinkle_test_suite(wrinkle_io_tests io wrinkle_io)
 # Every file of the glTF-Validator's test corpus through io::loadGltf: label `badinput` (slow under ASan).
 wrinkle_test_suite(wrinkle_badinput_tests badinput wrinkle_io)
+# The fuzz targets (tests/fuzz) run every input the fuzzers found, in this suite (test_fuzz_regressions.cpp).
+file(GLOB fuzz_target_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
+list(FILTER fuzz_target_sources EXCLUDE REGEX ".*/fuzz_main\\.cpp$")
+target_sources(wrinkle_badinput_tests PRIVATE ${fuzz_target_sources})
+target_link_libraries(wrinkle_badinput_tests PRIVATE wrinkle_compare)
 wrinkle_test_suite(wrinkle_gpu_tests gpu wrinkle_app wrinkle_render wrinkle_io wrinkle_compare)
 if(TARGET wrinkle_gpu_tests)
   target_compile_definitions(wrinkle_gpu_tests PRIVATE WRINKLE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

@@ -84,18 +84,23 @@ WRINKLE_LANE_INLINE void storeQuarter(const F& v, int q, void* to) {
 // (lanes), and lanes of sums back into sums.
 template <int W>
 WRINKLE_LANE_INLINE void transposeQuads(const typename Lanes<W>::F (&in)[4], typename Lanes<W>::F (&out)[4]) {
-    using I = typename Lanes<W>::I;
-    I lo, hi, first, second;
+    // __builtin_shufflevector (constant indices) is spelled alike by GCC >= 12 and clang, which the fuzz
+    // build uses; GCC's __builtin_shuffle (an index vector) is not in clang.
     if constexpr (W == 4) {
-        lo = I{0, 4, 1, 5}, hi = I{2, 6, 3, 7}, first = I{0, 1, 4, 5}, second = I{2, 3, 6, 7};
+        auto a = __builtin_shufflevector(in[0], in[1], 0, 4, 1, 5), b = __builtin_shufflevector(in[0], in[1], 2, 6, 3, 7);
+        auto c = __builtin_shufflevector(in[2], in[3], 0, 4, 1, 5), d = __builtin_shufflevector(in[2], in[3], 2, 6, 3, 7);
+        out[0] = __builtin_shufflevector(a, c, 0, 1, 4, 5), out[1] = __builtin_shufflevector(a, c, 2, 3, 6, 7);
+        out[2] = __builtin_shufflevector(b, d, 0, 1, 4, 5), out[3] = __builtin_shufflevector(b, d, 2, 3, 6, 7);
     } else {
-        lo = I{0, 8, 1, 9, 4, 12, 5, 13}, hi = I{2, 10, 3, 11, 6, 14, 7, 15};
-        first = I{0, 1, 8, 9, 4, 5, 12, 13}, second = I{2, 3, 10, 11, 6, 7, 14, 15};
+        auto a = __builtin_shufflevector(in[0], in[1], 0, 8, 1, 9, 4, 12, 5, 13);
+        auto b = __builtin_shufflevector(in[0], in[1], 2, 10, 3, 11, 6, 14, 7, 15);
+        auto c = __builtin_shufflevector(in[2], in[3], 0, 8, 1, 9, 4, 12, 5, 13);
+        auto d = __builtin_shufflevector(in[2], in[3], 2, 10, 3, 11, 6, 14, 7, 15);
+        out[0] = __builtin_shufflevector(a, c, 0, 1, 8, 9, 4, 5, 12, 13);
+        out[1] = __builtin_shufflevector(a, c, 2, 3, 10, 11, 6, 7, 14, 15);
+        out[2] = __builtin_shufflevector(b, d, 0, 1, 8, 9, 4, 5, 12, 13);
+        out[3] = __builtin_shufflevector(b, d, 2, 3, 10, 11, 6, 7, 14, 15);
     }
-    auto a = __builtin_shuffle(in[0], in[1], lo), b = __builtin_shuffle(in[0], in[1], hi);
-    auto c = __builtin_shuffle(in[2], in[3], lo), d = __builtin_shuffle(in[2], in[3], hi);
-    out[0] = __builtin_shuffle(a, c, first), out[1] = __builtin_shuffle(a, c, second);
-    out[2] = __builtin_shuffle(b, d, first), out[3] = __builtin_shuffle(b, d, second);
 }
 
 // Four W-lane rows (x, y, z, w) to W four-float vectors, one per lane: out[l] = (x[l], y[l], z[l], w[l]).

@@ -2,6 +2,7 @@
 // topology into a triangle list, tangent frames as the file supplies them (w included) or as our builder
 // makes them: MikkTSpace's (mikktspace.h, DESIGN.md "MikkTSpace is the contract for glTF") unless asked
 // for the per-vertex average (tangent_frames.h).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
@@ -151,13 +152,26 @@ std::vector<std::size_t> applySuppliedTangents(Mesh& mesh, const std::vector<flo
     return bad;
 }
 
+// The loader's tangent builder on `mesh`; returns the vertices it appended. MikkTSpace leaves a zero tangent
+// where a vertex's corners sum to nothing (a corner of zero angle), as the reference does; the shaders
+// normalise T, so such a vertex gets a unit tangent perpendicular to N instead, its w kept (found by the
+// glTF fuzzer: tests/fuzz/regressions/gltf).
+std::size_t buildFrames(Mesh& mesh, TangentRule rule) {
+    if (rule != TangentRule::MikkTSpace) return buildTangentFrames(mesh).splitVertices;
+    const MikkTSpaceStats stats = buildMikkTSpaceFrames(mesh);
+    if (stats.zeroTangents > 0)
+        for (Vertex& v : mesh.vertices)
+            if (!(glm::length(glm::vec3(v.tangent)) > 0.0f))
+                v.tangent = glm::vec4(anyPerpendicular(v.normal), v.tangent.w < 0.0f ? -1.0f : 1.0f);
+    return stats.splitVertices;
+}
+
 // The vertices in `bad` get the frame the loader's builder (MikkTSpace unless asked otherwise) makes for
 // them; the file's other tangents stay. The builder runs on a copy (it may split vertices there, appending the
 // copies): each repaired vertex takes its own index's frame.
 void repairTangents(Mesh& mesh, const std::vector<std::size_t>& bad, TangentRule rule) {
     Mesh rebuilt = mesh;
-    if (rule == TangentRule::MikkTSpace) buildMikkTSpaceFrames(rebuilt);
-    else buildTangentFrames(rebuilt);
+    buildFrames(rebuilt, rule);
     for (std::size_t i : bad) mesh.vertices[i].tangent = rebuilt.vertices[i].tangent;
 }
 
@@ -239,7 +253,10 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
         std::vector<glm::vec3> fallback; // for zero-length normals in the file, made only when needed
         for (std::size_t i = 0; i < vertexCount; ++i) {
             Vertex& v = mesh->vertices[i];
-            if (glm::length(v.normal) > 1e-20f) v.normal = glm::normalize(v.normal);
+            // Scaled by its largest component first: the square of (1e30, 0, 0) overflows float, and
+            // glm::normalize made it a zero normal (found by the glTF fuzzer).
+            const float largest = std::max({std::abs(v.normal.x), std::abs(v.normal.y), std::abs(v.normal.z)});
+            if (largest > 1e-20f) v.normal = glm::normalize(v.normal / largest);
             else {
                 if (fallback.empty()) fallback = smoothNormals(*mesh);
                 v.normal = fallback[i];
@@ -262,8 +279,7 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
         mesh->hasTangents = true;
         out.tangents = TangentSource::Supplied;
     } else {
-        out.splitVertices = options.tangentRule == TangentRule::MikkTSpace ? buildMikkTSpaceFrames(*mesh).splitVertices
-                                                                             : buildTangentFrames(*mesh).splitVertices;
+        out.splitVertices = buildFrames(*mesh, options.tangentRule);
         out.tangents = mesh->hasUvs ? TangentSource::Generated : TangentSource::None;
     }
     out.mesh = std::move(mesh);

@@ -52,6 +52,11 @@ bool readChunks(const unsigned char* bytes, std::size_t size, Chunks& out, std::
         const unsigned char* data = type + 4;
         if (length > size - at - 12) return error = "truncated: a chunk runs past the end of the file", false;
         const std::string name(reinterpret_cast<const char*>(type), 4);
+        // §5.3: a chunk type is four ASCII letters. libpng refuses any other (and so readImageInfo did, while
+        // this reader skipped it as an unknown ancillary chunk: found by the PNG fuzzer).
+        for (int i = 0; i < 4; ++i)
+            if (!((type[i] >= 'A' && type[i] <= 'Z') || (type[i] >= 'a' && type[i] <= 'z')))
+                return error = "a chunk's type is not four letters (corrupt file)", false;
         if (libdeflate_crc32(0, type, length + 4) != be32(data + length))
             return error = "chunk " + name + " fails its CRC (corrupt file)", false;
         at += 12 + std::size_t(length);
