@@ -3,6 +3,7 @@
 // on exactly these floats; the values are its output as printed with %.9g), and on random meshes where the
 // SIMD path must agree with the exact path and 8 lanes with 4. Each comparison has a twin that runs real
 // code the wrong way: the per-vertex average builder, or MikkTSpace fed the raw v.
+#include "core/cpu_features.h"
 #include "core/error.h"
 #include "core/mikktspace.h"
 #include "core/procedural.h"
@@ -11,6 +12,7 @@
 #include "support/test_env.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <gtest/gtest.h>
 #include <random>
@@ -263,16 +265,26 @@ TEST(MikkTSpace, MustFailTwinTheRawVFlipsEverySign) {
 
 TEST(MikkTSpace, EightAndFourLanesGiveTheSameBits) {
     std::mt19937 rng(7);
+    std::size_t vertices = 0, exact = 0;
     for (int trial = 0; trial < 300; ++trial) {
         const Mesh input = randomMesh(rng);
         Mesh wide = input, four = input;
-        buildMikkTSpaceFrames(wide);
+        exact += buildMikkTSpaceFrames(wide).exactVertices;
+        vertices += input.vertices.size();
         buildMikkTSpaceFrames(four, {.widestSimd = false});
         ASSERT_EQ(wide.indices, four.indices) << trial;
         ASSERT_EQ(wide.vertices.size(), four.vertices.size()) << trial;
         ASSERT_EQ(std::memcmp(wide.vertices.data(), four.vertices.data(), wide.vertices.size() * sizeof(Vertex)), 0)
             << trial;
     }
+    // The lanes only matter for vertices the SIMD pass frames: most must go that way, or this compares the
+    // exact path with itself (measured 6745 of 10901).
+    std::printf("SIMD pass framed %zu of %zu vertices\n", vertices - exact, vertices);
+    EXPECT_GT(vertices - exact, vertices / 2);
+    // What was compared, in the test's output: without AVX2 both builds take the 4-lane path.
+    const char* compared = cpuHasAvx2() ? "8 lanes (AVX2) against 4" : "4 lanes against 4: no AVX2, determinism only";
+    RecordProperty("lanes_compared", compared);
+    std::printf("lane passes compared: %s\n", compared);
 }
 
 TEST(MikkTSpace, ScratchBuffersKeptAcrossBuildsChangeNothing) {

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/procedural.h"
 #include "core/srgb.h"
+#include "core/independent_brdf.h"
 #include "gpu/gpu_fixture.h"
 
 namespace wrinkle::test {
@@ -40,13 +41,17 @@ int countDifferentFromBackground(const Image8& image) {
     return count;
 }
 
+// The BRDF at N.L = N.V = N.H = 1, from the test's own implementation (tests/core/independent_brdf.h), not
+// from core's shade(), whose formulas the shaders share term for term.
+glm::vec3 facingShade(const render::Scene& scene, Brdf brdf) {
+    const LightSample light{scene.light.color * scene.light.intensity, scene.ambient};
+    return glm::vec3(shadeIndependently(brdf, scene.objects[0].material, light, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}).colour);
+}
+
 // The largest channel difference at the centre pixel between the render and the BRDF evaluated at
 // N.L = N.V = N.H = 1.
 int centrePixelError(const Image8& image, const render::Scene& scene, Brdf brdf) {
-    const render::SceneObject& object = scene.objects[0];
-    glm::vec3 expectedLinear = shade(brdf, object.material,
-                                     {scene.light.color * scene.light.intensity, scene.ambient}, {0, 0, 1},
-                                     {0, 0, 1}, {0, 0, 1});
+    const glm::vec3 expectedLinear = facingShade(scene, brdf);
     int worst = 0;
     for (int c = 0; c < 3; ++c) {
         int expected = toUnorm8(srgbEncode(expectedLinear[c]));
@@ -96,18 +101,29 @@ TEST_F(GpuTest, TheSameRenderTwiceIsByteIdentical) {
         Image8 a = render(scene, {mode, Brdf::CookTorrance, "none"}, 80, 64);
         Image8 b = render(scene, {mode, Brdf::CookTorrance, "none"}, 80, 64);
         EXPECT_EQ(a.pixels, b.pixels) << mode;
+        // Not two empty pictures: the sphere covers 2993 (vertex) and 2983 (fragment) pixels, measured.
+        const int covered = countDifferentFromBackground(a);
+        std::printf("%s: %d pixels drawn\n", mode, covered);
+        EXPECT_NEAR(covered, 2990, 90) << mode;
     }
 }
 
 TEST_F(GpuTest, MsaaAndLinearTargetsRender) {
     render::Scene scene = sphereScene(32);
     Image8 msaa = render(scene, {"fragment", Brdf::BlinnPhong, "none"}, 64, 64, VK_SAMPLE_COUNT_4_BIT);
-    EXPECT_GT(countDifferentFromBackground(msaa), 64 * 64 / 5);
+    Image8 single = render(scene, {"fragment", Brdf::BlinnPhong, "none"}, 64, 64);
+    // MSAA must change the silhouette's pixels (partly covered: blended with the background) and only those.
+    int differing = 0;
+    for (std::size_t i = 0; i < msaa.pixels.size(); i += 4)
+        differing += msaa.pixels[i] != single.pixels[i] || msaa.pixels[i + 1] != single.pixels[i + 1] ||
+                     msaa.pixels[i + 2] != single.pixels[i + 2];
+    std::printf("msaa: %d pixels drawn, %d differ from one sample\n", countDifferentFromBackground(msaa), differing);
+    // Measured 3038 pixels drawn, 220 of them changed by MSAA: about the silhouette's length (2 pi 31 = 195).
+    EXPECT_NEAR(countDifferentFromBackground(msaa), 3038, 90);
+    EXPECT_NEAR(differing, 220, 40) << "4 samples changed other pixels than the silhouette's";
     ImageF linear = renderLinear(scene, {"fragment", Brdf::BlinnPhong, "none"}, 65, 65);
     // The linear target holds the shading before sRGB encoding: compare the centre with the closed form.
-    glm::vec3 expected = shade(Brdf::BlinnPhong, scene.objects[0].material,
-                               {scene.light.color * scene.light.intensity, scene.ambient}, {0, 0, 1}, {0, 0, 1},
-                               {0, 0, 1});
+    const glm::vec3 expected = facingShade(scene, Brdf::BlinnPhong);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(linear.at(32, 32, c), expected[c], 2e-3f);
 }
 
