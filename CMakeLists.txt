@@ -101,7 +101,7 @@ wrinkle_layer(wrinkle_gpu gpu wrinkle_core Vulkan::Vulkan glslang::glslang glsla
               glslang::glslang-default-resource-limits)
 wrinkle_layer(wrinkle_compare compare wrinkle_io)
 wrinkle_layer(wrinkle_render render wrinkle_gpu)
-wrinkle_layer(wrinkle_viewer viewer wrinkle_render wrinkle_io glfw)
+wrinkle_layer(wrinkle_viewer viewer wrinkle_render wrinkle_io wrinkle_compare glfw)
 # Normal-map analysis and integration (inspect, normal2height): core's maths plus FFTW, kept out of core,
 # which every layer links and which stays GLM-only.
 wrinkle_layer(wrinkle_normalmap normalmap wrinkle_core ${FFTW3F_THREADS_LIBRARY} PkgConfig::FFTW3F Threads::Threads)

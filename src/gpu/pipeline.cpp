@@ -26,10 +26,13 @@ Handle<VkDescriptorSetLayout> createDescriptorSetLayout(const Context& context,
     return {layout, [device](VkDescriptorSetLayout l) { vkDestroyDescriptorSetLayout(device, l, nullptr); }};
 }
 
-Handle<VkPipelineLayout> createPipelineLayout(const Context& context, const std::vector<VkDescriptorSetLayout>& sets) {
+Handle<VkPipelineLayout> createPipelineLayout(const Context& context, const std::vector<VkDescriptorSetLayout>& sets,
+                                              const std::vector<VkPushConstantRange>& pushConstants) {
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     info.setLayoutCount = uint32_t(sets.size());
     info.pSetLayouts = sets.data();
+    info.pushConstantRangeCount = uint32_t(pushConstants.size());
+    info.pPushConstantRanges = pushConstants.data();
     VkPipelineLayout layout = VK_NULL_HANDLE;
     WRINKLE_VK(vkCreatePipelineLayout(context.device(), &info, nullptr, &layout));
     VkDevice device = context.device();
@@ -66,10 +69,19 @@ Handle<VkPipeline> createGraphicsPipeline(const Context& context, const Pipeline
     VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
     multisample.rasterizationSamples = desc.samples;
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    depth.depthTestEnable = VK_TRUE;
-    depth.depthWriteEnable = VK_TRUE;
+    depth.depthTestEnable = desc.depthFormat != VK_FORMAT_UNDEFINED;
+    depth.depthWriteEnable = desc.depthFormat != VK_FORMAT_UNDEFINED;
     depth.depthCompareOp = VK_COMPARE_OP_LESS;
     VkPipelineColorBlendAttachmentState blendAttachment{};
+    if (desc.alphaBlend) {
+        blendAttachment.blendEnable = VK_TRUE;
+        blendAttachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        blendAttachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        blendAttachment.colorBlendOp = VK_BLEND_OP_ADD;
+        blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        blendAttachment.alphaBlendOp = VK_BLEND_OP_ADD;
+    }
     blendAttachment.colorWriteMask =
         VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};

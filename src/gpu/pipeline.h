@@ -22,7 +22,8 @@ struct PipelineDesc {
     VertexLayout vertexLayout;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkFormat colorFormat = VK_FORMAT_R8G8B8A8_SRGB;
-    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
+    VkFormat depthFormat = VK_FORMAT_D32_SFLOAT; // UNDEFINED: no depth attachment, no depth test
+    bool alphaBlend = false; // source-over with straight alpha (the UI overlay)
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;
     VkPipelineCache cache = VK_NULL_HANDLE; // the process's PipelineCache (gpu/pipeline_cache.h), if any
@@ -32,6 +33,7 @@ Handle<VkPipeline> createGraphicsPipeline(const Context& context, const Pipeline
 Handle<VkShaderModule> createShaderModule(const Context& context, const std::vector<uint32_t>& spirv);
 Handle<VkDescriptorSetLayout> createDescriptorSetLayout(const Context& context,
                                                         const std::vector<VkDescriptorSetLayoutBinding>& bindings);
-Handle<VkPipelineLayout> createPipelineLayout(const Context& context, const std::vector<VkDescriptorSetLayout>& sets);
+Handle<VkPipelineLayout> createPipelineLayout(const Context& context, const std::vector<VkDescriptorSetLayout>& sets,
+                                              const std::vector<VkPushConstantRange>& pushConstants = {});
 
 } // namespace wrinkle::gpu

@@ -136,8 +136,7 @@ void Swapchain::create(VkExtent2D wanted) {
     if (old != VK_NULL_HANDLE) ++recreations_;
 }
 
-bool Swapchain::drawFrame(VkExtent2D extent, const float clear[4],
-                          const std::function<void(VkCommandBuffer, uint32_t)>& draw, Image8* screenshot) {
+bool Swapchain::drawFrame(VkExtent2D extent, const float clear[4], const Passes& passes, Image8* screenshot) {
     if (extent.width == 0 || extent.height == 0) return false; // minimised: nothing to draw into
     if (extent.width != extent_.width || extent.height != extent_.height) {
         vkDeviceWaitIdle(context_.device());
@@ -155,10 +154,10 @@ bool Swapchain::drawFrame(VkExtent2D extent, const float clear[4],
     // submitted and presented, or the next acquire would wait on a fence or semaphore nothing signals.
     std::exception_ptr failure;
     try {
-        record(frame, *imageIndex, clear, draw, screenshot != nullptr);
+        record(frame, *imageIndex, clear, passes, screenshot != nullptr);
     } catch (...) {
         failure = std::current_exception();
-        record(frame, *imageIndex, clear, nullptr, false); // the clear alone: a valid frame with nothing drawn
+        record(frame, *imageIndex, clear, Passes{}, false); // the clear alone: a valid frame with nothing drawn
     }
     VkResult presented = submitAndPresent(frame, *imageIndex);
     frameIndex_ = (frameIndex_ + 1) % kFramesInFlight;
@@ -195,38 +194,53 @@ std::optional<uint32_t> Swapchain::acquire(Frame& frame, VkExtent2D extent) {
     return imageIndex; // the fence is reset only just before the submit that signals it again
 }
 
-void Swapchain::record(Frame& frame, uint32_t imageIndex, const float clear[4],
-                       const std::function<void(VkCommandBuffer, uint32_t)>& draw, bool screenshot) {
+void Swapchain::record(Frame& frame, uint32_t imageIndex, const float clear[4], const Passes& passes,
+                       bool screenshot) {
     VkCommandBuffer cmd = frame.commands;
     WRINKLE_VK(vkResetCommandBuffer(cmd, 0));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     WRINKLE_VK(vkBeginCommandBuffer(cmd, &begin));
     beginAttachments(cmd, frame, imageIndex, clear);
-    bool ended = false;
+    bool rendering = true;
     try {
-        if (draw) draw(cmd, uint32_t(&frame - frames_));
-        vkCmdEndRendering(cmd);
-        ended = true;
-        VkImage image = images_[imageIndex];
-        VkImageLayout last = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        VkPipelineStageFlags2 lastStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-        VkAccessFlags2 lastAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
-        if (screenshot) {
-            recordScreenshotCopy(cmd, image);
-            last = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-            lastStage = VK_PIPELINE_STAGE_2_COPY_BIT;
-            lastAccess = VK_ACCESS_2_NONE; // the copy only read the image
-        }
-        imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                     {lastStage, VK_PIPELINE_STAGE_2_NONE, lastAccess, VK_ACCESS_2_NONE, last,
-                      VK_IMAGE_LAYOUT_PRESENT_SRC_KHR});
+        recordPasses(cmd, uint32_t(&frame - frames_), imageIndex, passes, screenshot, rendering);
         WRINKLE_VK(vkEndCommandBuffer(cmd));
     } catch (...) {
-        if (!ended) vkCmdEndRendering(cmd);
+        if (rendering) vkCmdEndRendering(cmd);
         vkEndCommandBuffer(cmd); // leave it executable-or-invalid, never recording: the caller records anew
         throw;
     }
+}
+
+// The scene pass (begun by the caller), the screenshot copy where the overlay stays out of it, the overlay
+// pass, the copy where it goes in, and the image handed to presentation. `rendering` says whether a
+// rendering is open, for the caller to close should a pass throw.
+void Swapchain::recordPasses(VkCommandBuffer cmd, uint32_t slot, uint32_t imageIndex, const Passes& passes,
+                             bool screenshot, bool& rendering) {
+    VkImage image = images_[imageIndex];
+    if (passes.scene) passes.scene(cmd, slot);
+    vkCmdEndRendering(cmd);
+    rendering = false;
+    bool copyBeforeOverlay = screenshot && (!passes.overlay || !passes.overlayInScreenshot);
+    if (copyBeforeOverlay) recordScreenshotCopy(cmd, image);
+    bool lastWasCopy = copyBeforeOverlay;
+    if (passes.overlay) {
+        beginOverlay(cmd, imageIndex, copyBeforeOverlay);
+        rendering = true;
+        passes.overlay(cmd, slot);
+        vkCmdEndRendering(cmd);
+        rendering = false;
+        lastWasCopy = screenshot && passes.overlayInScreenshot;
+        if (lastWasCopy) recordScreenshotCopy(cmd, image);
+    }
+    imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                 {lastWasCopy ? VK_PIPELINE_STAGE_2_COPY_BIT : VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_PIPELINE_STAGE_2_NONE,
+                  lastWasCopy ? VK_ACCESS_2_NONE : VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, // a copy only read it
+                  VK_ACCESS_2_NONE,
+                  lastWasCopy ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                  VK_IMAGE_LAYOUT_PRESENT_SRC_KHR});
 }
 
 void Swapchain::beginAttachments(VkCommandBuffer cmd, const Frame& frame, uint32_t imageIndex,
@@ -261,6 +275,33 @@ void Swapchain::beginAttachments(VkCommandBuffer cmd, const Frame& frame, uint32
     rendering.pColorAttachments = &color;
     rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &rendering);
+    setFullViewport(cmd);
+}
+
+void Swapchain::beginOverlay(VkCommandBuffer cmd, uint32_t imageIndex, bool afterCopy) const {
+    // The overlay loads what the scene pass wrote (or what the screenshot copy read) and draws over it.
+    imageBarrier(cmd, images_[imageIndex], VK_IMAGE_ASPECT_COLOR_BIT,
+                 {afterCopy ? VK_PIPELINE_STAGE_2_COPY_BIT : VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  afterCopy ? VK_ACCESS_2_NONE : VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                  afterCopy ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL});
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = views_[imageIndex];
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, extent_};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    vkCmdBeginRendering(cmd, &rendering);
+    setFullViewport(cmd);
+}
+
+void Swapchain::setFullViewport(VkCommandBuffer cmd) const {
     VkViewport viewport{0.0f, 0.0f, float(extent_.width), float(extent_.height), 0.0f, 1.0f};
     VkRect2D scissor{{0, 0}, extent_};
     vkCmdSetViewport(cmd, 0, 1, &viewport);

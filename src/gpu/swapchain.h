@@ -31,17 +31,23 @@ class Swapchain {
     // Whether the surface lets its images be copied out (TRANSFER_SRC usage): without it, no screenshots.
     bool canScreenshot() const { return canScreenshot_; }
 
-    // Records `draw` between beginRendering/endRendering of the next image and presents it. Returns false
-    // (and draws nothing) when the window is minimised or the swapchain had to be recreated; `extent` is
-    // the window's current framebuffer size. With `screenshot` (only where canScreenshot()), the presented
-    // pixels are returned in it (RGBA order whatever the swapchain's, sRGB-encoded bytes).
+    // Records `passes.scene` between beginRendering/endRendering of the next image (colour and depth,
+    // cleared), then `passes.overlay` in a second rendering of the colour attachment alone (loaded, no
+    // depth), and presents it. Returns false (and draws nothing) when the window is minimised or the
+    // swapchain had to be recreated; `extent` is the window's current framebuffer size. With `screenshot`
+    // (only where canScreenshot()), the pixels are returned in it (RGBA order whatever the swapchain's,
+    // sRGB-encoded bytes): copied between the two passes, so the overlay is not in it, unless
+    // `passes.overlayInScreenshot`, when they are copied after the overlay (what was presented).
     //
     // Everything that can fail for a reason a person caused (a mode, a texture, a shader) must be prepared
-    // before this is called. Should `draw` throw anyway, the frame is still submitted and presented (cleared,
+    // before this is called. Should a pass throw anyway, the frame is still submitted and presented (cleared,
     // with nothing drawn), so its fence, semaphores and image stay consistent, and the error is rethrown.
-    bool drawFrame(VkExtent2D extent, const float clear[4],
-                   const std::function<void(VkCommandBuffer, uint32_t frameSlot)>& draw,
-                   Image8* screenshot = nullptr);
+    struct Passes {
+        std::function<void(VkCommandBuffer, uint32_t frameSlot)> scene;
+        std::function<void(VkCommandBuffer, uint32_t frameSlot)> overlay; // may be empty
+        bool overlayInScreenshot = false;
+    };
+    bool drawFrame(VkExtent2D extent, const float clear[4], const Passes& passes, Image8* screenshot = nullptr);
     int recreations() const { return recreations_; }
 
   private:
@@ -56,9 +62,12 @@ class Swapchain {
     void destroySwapchain();
     // The steps of one frame, in order.
     std::optional<uint32_t> acquire(Frame& frame, VkExtent2D extent);
-    void record(Frame& frame, uint32_t imageIndex, const float clear[4],
-                const std::function<void(VkCommandBuffer, uint32_t)>& draw, bool screenshot);
+    void record(Frame& frame, uint32_t imageIndex, const float clear[4], const Passes& passes, bool screenshot);
+    void recordPasses(VkCommandBuffer cmd, uint32_t slot, uint32_t imageIndex, const Passes& passes,
+                      bool screenshot, bool& rendering);
     void beginAttachments(VkCommandBuffer cmd, const Frame& frame, uint32_t imageIndex, const float clear[4]) const;
+    void beginOverlay(VkCommandBuffer cmd, uint32_t imageIndex, bool afterCopy) const;
+    void setFullViewport(VkCommandBuffer cmd) const;
     void recordScreenshotCopy(VkCommandBuffer cmd, VkImage image) const;
     VkResult submitAndPresent(Frame& frame, uint32_t imageIndex);
     void readScreenshot(const Frame& frame, Image8& screenshot) const;

@@ -49,6 +49,8 @@ std::unique_ptr<gpu::Swapchain> RenderSession::createSwapchain(VkSurfaceKHR surf
     return std::make_unique<gpu::Swapchain>(*context_, surface, extent, mode);
 }
 
+void RenderSession::waitIdle() { vkDeviceWaitIdle(context_->device()); }
+
 Image8 RenderSession::render(const Scene& scene, const DrawSettings& settings, int width, int height,
                              VkSampleCountFlagBits samples) {
     return renderer_->render(target({uint32_t(width), uint32_t(height), gpu::ColorEncoding::Srgb8, samples}), scene,

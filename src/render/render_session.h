@@ -52,6 +52,10 @@ class RenderSession {
     // The viewer's window target; takes ownership of `surface`.
     std::unique_ptr<gpu::Swapchain> createSwapchain(VkSurfaceKHR surface, VkExtent2D extent, VkPresentModeKHR mode);
 
+    // Waits until the device has finished everything submitted. A headless render() writes uniform slot 0,
+    // which a viewer frame still in flight may be reading: the viewer waits first.
+    void waitIdle();
+
     // Headless: prepare, draw, read back.
     Image8 render(const Scene& scene, const DrawSettings& settings, int width, int height,
                   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);

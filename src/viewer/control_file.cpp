@@ -1,5 +1,6 @@
 #include "viewer/control_file.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <fstream>
@@ -29,15 +30,25 @@ std::vector<std::string> ControlFile::newLines() {
 
 namespace {
 struct Arity {
-    std::size_t words;  // arguments after the verb
-    std::size_t numbers; // how many of them are positive integers (checked)
+    std::size_t words;    // arguments after the verb
+    std::size_t numbers;  // how many of them are positive integers (checked)
+    std::size_t most = 0; // more words allowed, up to this many (0: exactly `words`)
+    bool fraction = false; // the first argument is a number from 0 to 1 (checked)
 };
 
 const std::map<std::string, Arity>& verbs() {
     static const std::map<std::string, Arity> table = {
-        {"screenshot", {1, 0}}, {"reload", {0, 0}}, {"resize", {2, 2}}, {"mode", {1, 0}}, {"brdf", {1, 0}},
-        {"variant", {1, 0}},    {"set", {2, 0}},    {"frames", {1, 1}}, {"quit", {0, 0}}};
+        {"screenshot", {1, 0}}, {"reload", {0, 0}}, {"resize", {2, 2}},       {"mode", {1, 0}},
+        {"brdf", {1, 0}},       {"variant", {1, 0}}, {"set", {2, 0}},         {"frames", {1, 1}},
+        {"quit", {0, 0}},       {"split", {1, 0, 2}}, {"split-at", {1, 0, 0, true}}};
     return table;
+}
+
+std::optional<double> fraction(const std::string& word) {
+    double value = 0;
+    auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (error != std::errc() || end != word.data() + word.size() || !(value >= 0.0 && value <= 1.0)) return std::nullopt;
+    return value;
 }
 
 std::optional<int> positiveInt(const std::string& word) {
@@ -63,9 +74,16 @@ std::variant<ControlCommand, std::string> parseControlLine(const std::string& li
         command.args.resize(1);
         command.args.push_back(value);
     }
-    if (command.args.size() != arity.words)
-        return command.verb + " takes " + std::to_string(arity.words) + " argument(s), got " +
+    std::size_t most = std::max(arity.words, arity.most);
+    if (command.args.size() < arity.words || command.args.size() > most)
+        return command.verb + " takes " + std::to_string(arity.words) +
+               (most > arity.words ? " to " + std::to_string(most) : std::string()) + " argument(s), got " +
                std::to_string(command.args.size());
+    if (arity.fraction) {
+        auto value = fraction(command.args[0]);
+        if (!value) return command.verb + ": '" + command.args[0] + "' is not a number from 0 to 1";
+        command.fraction = *value;
+    }
     for (std::size_t i = 0; i < arity.numbers; ++i) {
         auto value = positiveInt(command.args[i]);
         if (!value) return command.verb + ": '" + command.args[i] + "' is not a whole number from 1 to 100000";
@@ -80,7 +98,9 @@ const char* controlFileHelp() {
                          the last state that drew):
                            screenshot PATH | reload | resize W H | mode NAME | brdf NAME | variant NAME |
                            set OPTION VALUE (any scene flag of render, e.g. set normal map.png, set texture
-                           bricks, set scene model.glb) | frames N (draw N more, then say done) | quit
+                           bricks, set scene model.glb) | frames N (draw N more, then say done) | quit |
+                           split off|MODE|brdf NAME|variant NAME (the right half: the left's settings with
+                           that one change; prints the two halves' mean difference) | split-at X (0..1)
 )";
 }
 

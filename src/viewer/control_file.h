@@ -23,9 +23,10 @@ class ControlFile {
 };
 
 struct ControlCommand {
-    std::string verb;              // screenshot, reload, resize, mode, brdf, variant, set, frames, quit
+    std::string verb; // screenshot, reload, resize, mode, brdf, variant, set, frames, quit, split, split-at
     std::vector<std::string> args; // checked for count; numbers in `numbers`
     std::vector<int> numbers;      // resize: width, height; frames: count
+    double fraction = 0.0;         // split-at: the divider's place, 0..1
 };
 
 // Parses one line; a string (the reason, for a person) when the line is not a command.

@@ -1,6 +1,7 @@
 #include "viewer/viewer_controls.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include <GLFW/glfw3.h>
@@ -14,6 +15,8 @@ namespace wrinkle::viewer {
 namespace {
 constexpr float kRadiansPerPixel = 0.008f;
 constexpr float kLightSpeed = 0.8f; // radians per second
+constexpr double kDividerGrab = 6.0; // window units either side of the divider a press grabs it
+constexpr float kDividerStep = 0.05f;
 
 const std::vector<std::string> kNumberedModes = {"flat", "vertex", "fragment", "bump", "normalmap-object",
                                                  "normalmap-tangent"};
@@ -62,9 +65,35 @@ const char* viewerKeyMap() {
   arrows      move the light around / up and down      L  pause or run the light's animation
   P, F12      screenshot (PNG, same readback path as `wrinkle render`)
   F5          reload shaders (they also reload by themselves when a file under the shader folder changes)
+  S           split the window: right half another mode (the current one's lecture partner), again: off
+  [ ]         move the divider          left drag on the divider  move it
   F1, H       print this key map        Esc, Q  quit
 )";
 }
+
+namespace {
+void toggleSplit(ViewerState& state) {
+    if (state.split.on()) {
+        state.lastSplit = state.split;
+        state.split.change = SplitView::Change::Off;
+    } else {
+        state.split = state.lastSplit.value.empty() ? defaultSplit(state.settings, state.split.at) : state.lastSplit;
+    }
+}
+
+// A press within reach of the divider grabs it; while held, the divider follows the cursor and the camera
+// stays still. True while the divider is held.
+bool dragDivider(const FrameInput& input, ViewerState& state) {
+    if (!state.split.on() || input.windowWidth <= 0 || !input.leftDown) {
+        state.draggingDivider = false;
+        return false;
+    }
+    double divider = state.split.at * input.windowWidth;
+    if (input.leftPressed && std::abs(input.cursorX - divider) <= kDividerGrab) state.draggingDivider = true;
+    if (state.draggingDivider) state.split.at = std::clamp(float(input.cursorX / input.windowWidth), 0.0f, 1.0f);
+    return state.draggingDivider;
+}
+} // namespace
 
 void applyInput(const FrameInput& input, ViewerState& state, render::Scene& scene, float aspect) {
     for (int key : input.keysPressed) {
@@ -99,6 +128,14 @@ void applyInput(const FrameInput& input, ViewerState& state, render::Scene& scen
         case GLFW_KEY_L:
             state.animateLight = !state.animateLight;
             break;
+        case GLFW_KEY_S:
+            toggleSplit(state);
+            break;
+        case GLFW_KEY_LEFT_BRACKET:
+        case GLFW_KEY_RIGHT_BRACKET:
+            state.split.at = std::clamp(state.split.at + (key == GLFW_KEY_LEFT_BRACKET ? -kDividerStep : kDividerStep),
+                                        0.0f, 1.0f);
+            break;
         case GLFW_KEY_P:
         case GLFW_KEY_F12:
             state.screenshot = true;
@@ -119,7 +156,8 @@ void applyInput(const FrameInput& input, ViewerState& state, render::Scene& scen
             break;
         }
     }
-    if (input.dragX != 0 || input.dragY != 0)
+    bool holdingDivider = dragDivider(input, state);
+    if (!holdingDivider && (input.dragX != 0 || input.dragY != 0))
         orbit(scene.camera, -float(input.dragX) * kRadiansPerPixel, -float(input.dragY) * kRadiansPerPixel);
     if (input.panX != 0 || input.panY != 0) pan(scene.camera, -float(input.panX) * 0.002f, float(input.panY) * 0.002f);
     if (input.scroll != 0) zoom(scene.camera, std::pow(0.9f, float(input.scroll)));
@@ -136,7 +174,9 @@ std::string viewerTitle(const std::string& sceneName, const ViewerState& state, 
     std::snprintf(text, sizeof text, "wrinkle — %s | %s | %s | variant %s | %.2f ms/frame", sceneName.c_str(),
                   state.settings.mode.c_str(), render::brdfName(state.settings.brdf).c_str(),
                   state.settings.variant.c_str(), msPerFrame);
-    return text;
+    std::string title = text;
+    if (state.split.on()) title += " | split: " + state.split.value;
+    return title;
 }
 
 } // namespace wrinkle::viewer

@@ -5,8 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "viewer/viewer_window.h"
 #include "render/renderer.h"
+#include "viewer/split_view.h"
+#include "viewer/viewer_window.h"
 #include "render/scene.h"
 
 namespace wrinkle::viewer {
@@ -18,6 +19,9 @@ struct ViewerState {
     glm::vec3 boundsLo{-1.0f}, boundsHi{1.0f};
     bool animateLight = false;
     float lightAngle = 0.0f; // radians the light has turned about the up axis since the start
+    SplitView split;         // the right half's change; off: one rendering across the window
+    SplitView lastSplit = {SplitView::Change::Mode, "", 0.5f}; // what S turns back on (empty: the default)
+    bool draggingDivider = false;
     // Requests the loop carries out (they need the GPU or the file system).
     bool screenshot = false;
     bool reload = false;

@@ -4,12 +4,15 @@
 
 #include "core/error.h"
 #include "io/image_io.h"
+#include "render/split_draws.h"
 #include "shading_constants.h"
 
 namespace wrinkle::viewer {
 
 namespace {
 constexpr VkSampleCountFlagBits kSamples = VK_SAMPLE_COUNT_1_BIT;
+constexpr float kDividerColor[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+constexpr uint32_t kDividerWidth = 2;
 
 void sceneBounds(const render::Scene& scene, glm::vec3& lo, glm::vec3& hi) {
     lo = glm::vec3(1e30f), hi = glm::vec3(-1e30f);
@@ -54,6 +57,7 @@ int ViewerLoop::run() {
         float elapsed = std::chrono::duration<float>(now - last).count();
         last = now;
         advanceLight(state_, options_.scene, options_.dt > 0.0f ? options_.dt : elapsed);
+        updateSplitDifference(false);
         drawOneFrame(extent, elapsed);
     }
     say("drew " + std::to_string(drawn_) + " frames, " + std::to_string(swapchain_->recreations()) +
@@ -104,8 +108,42 @@ void ViewerLoop::apply(const ControlCommand& command, const std::string& line) {
         }
     }
     if (verb == "set") setSceneFlag(command.args[0], command.args[1]);
+    if (verb == "split") applySplit(command);
+    if (verb == "split-at") {
+        state_.split.at = float(command.fraction);
+        say("split at " + command.args[0]);
+    }
     if (verb == "mode" || verb == "variant" || verb == "brdf") prepareRequested(); // its error before "done"
     say("done " + line);
+}
+
+void ViewerLoop::applySplit(const ControlCommand& command) {
+    auto parsed = parseSplit(command.args, state_.split);
+    if (auto* reason = std::get_if<std::string>(&parsed)) {
+        say("cannot split: " + *reason);
+        return;
+    }
+    state_.split = std::get<SplitView>(parsed);
+    if (!prepareRequested() || !state_.split.on()) {
+        if (!state_.split.on()) say("split off");
+        return;
+    }
+    updateSplitDifference(true);
+    char number[64];
+    std::snprintf(number, sizeof number, "%.6f", difference_.value().value_or(-1.0));
+    say("split " + describeSides(good_, rightSettings(good_, goodSplit_)) + ", mean difference " + number);
+}
+
+void ViewerLoop::updateSplitDifference(bool now) {
+    if (!goodSplit_.on()) return difference_.reset();
+    VkExtent2D extent = swapchain_->extent();
+    try {
+        difference_.update(session_, options_.scene, good_, rightSettings(good_, goodSplit_), extent.width,
+                           extent.height, now);
+    } catch (const std::exception& e) {
+        say(std::string("cannot measure the split's difference: ") + e.what());
+        difference_.reset();
+    }
 }
 
 void ViewerLoop::setSceneFlag(const std::string& option, const std::string& value) {
@@ -127,9 +165,9 @@ bool ViewerLoop::rebuildScene(const std::vector<std::pair<std::string, std::stri
         return false;
     }
     auto withMode = flags;
-    withMode.emplace_back("mode", state_.settings.mode); // the scene `render --mode` builds for this mode
+    withMode.emplace_back("mode", sceneMode()); // the scene `render --mode` builds for this mode
     render::Scene scene = options_.rebuild(withMode);
-    session_.renderer().prepare(scene, state_.settings, swapchain_->format(), kSamples);
+    prepareSides(scene);
     if (keepView) { // the same scene with other inputs: keep the view and the light
         scene.camera = options_.scene.camera;
         scene.light = options_.scene.light;
@@ -139,22 +177,46 @@ bool ViewerLoop::rebuildScene(const std::vector<std::pair<std::string, std::stri
     }
     options_.scene = std::move(scene);
     good_ = state_.settings;
-    sceneTextured_ = render::findMode(good_.mode).needsUvs;
+    goodSplit_ = state_.split;
+    sceneTextured_ = render::findMode(sceneMode()).needsUvs;
     sceneBounds(options_.scene, state_.boundsLo, state_.boundsHi);
     session_.renderer().releaseUnusedMeshes();
     return true;
 }
 
+std::string ViewerLoop::sceneMode() const {
+    if (render::findMode(state_.settings.mode).needsUvs || !state_.split.on()) return state_.settings.mode;
+    std::string right = rightSettings(state_.settings, state_.split).mode;
+    return render::findMode(right).needsUvs ? right : state_.settings.mode;
+}
+
+void ViewerLoop::prepareSides(const render::Scene& scene) {
+    session_.renderer().prepare(scene, state_.settings, swapchain_->format(), kSamples);
+    if (!state_.split.on()) return;
+    try {
+        session_.renderer().prepare(scene, rightSettings(state_.settings, state_.split), swapchain_->format(),
+                                    kSamples);
+    } catch (const std::exception& e) {
+        throw Error(std::string("the split's right side: ") + e.what());
+    }
+}
+
 bool ViewerLoop::prepareRequested() {
     try {
-        if (state_.settings.mode != good_.mode && render::findMode(state_.settings.mode).needsUvs != sceneTextured_)
-            return rebuildScene(sceneFlags_, true);
-        session_.renderer().prepare(options_.scene, state_.settings, swapchain_->format(), kSamples);
+        bool changed = state_.settings.mode != good_.mode || !state_.split.sameSides(goodSplit_);
+        if (changed && render::findMode(sceneMode()).needsUvs != sceneTextured_) return rebuildScene(sceneFlags_, true);
+        prepareSides(options_.scene);
         good_ = state_.settings;
+        goodSplit_ = state_.split;
         return true;
     } catch (const std::exception& e) {
-        say("cannot draw " + state_.settings.mode + ": " + e.what() + " (still drawing " + good_.mode + ")");
+        std::string side = state_.split.sameSides(goodSplit_) ? state_.settings.mode : "the split";
+        say("cannot draw " + side + ": " + e.what() + " (still drawing " + good_.mode +
+            (goodSplit_.on() ? " split" : "") + ")");
         state_.settings = good_;
+        float at = state_.split.at;
+        state_.split = goodSplit_;
+        state_.split.at = at;
         return false;
     }
 }
@@ -166,6 +228,23 @@ void ViewerLoop::reloadShadersIfAsked() {
         say("shader error, still drawing the last good shaders:\n" + *error);
     else
         say("shaders reloaded");
+}
+
+gpu::Swapchain::Passes ViewerLoop::framePasses() {
+    gpu::Swapchain::Passes passes;
+    render::DrawSettings right = rightSettings(good_, goodSplit_);
+    passes.scene = [this, right](VkCommandBuffer cmd, uint32_t slot) {
+        VkExtent2D size = swapchain_->extent();
+        uint32_t divider = goodSplit_.on() ? dividerColumn(state_.split, size.width) : size.width;
+        render::recordSplitDraws(session_.renderer(), cmd, swapchain_->format(), kSamples, size, options_.scene,
+                                 {&good_, &right, divider}, slot);
+    };
+    if (goodSplit_.on())
+        passes.overlay = [this](VkCommandBuffer cmd, uint32_t) {
+            VkExtent2D size = swapchain_->extent();
+            render::recordDivider(cmd, size, dividerColumn(state_.split, size.width), kDividerWidth, kDividerColor);
+        };
+    return passes;
 }
 
 bool ViewerLoop::drawOneFrame(VkExtent2D extent, float elapsed) {
@@ -181,10 +260,7 @@ bool ViewerLoop::drawOneFrame(VkExtent2D extent, float elapsed) {
     Image8 shot;
     bool presented = false;
     try {
-        presented = swapchain_->drawFrame(extent, clear, [&](VkCommandBuffer cmd, uint32_t slot) {
-            float aspect = float(swapchain_->extent().width) / float(swapchain_->extent().height);
-            session_.renderer().recordDraws(cmd, swapchain_->format(), kSamples, aspect, options_.scene, good_, slot);
-        }, wantShot ? &shot : nullptr);
+        presented = swapchain_->drawFrame(extent, clear, framePasses(), wantShot ? &shot : nullptr);
     } catch (const std::exception& e) {
         say(std::string("cannot draw this frame: ") + e.what()); // it was presented cleared; the loop goes on
         return false;
@@ -192,7 +268,11 @@ bool ViewerLoop::drawOneFrame(VkExtent2D extent, float elapsed) {
     if (!presented) return false; // resized or minimised: the swapchain was recreated, draw again
     ++drawn_;
     smoothedMs_ = smoothedMs_ == 0.0 ? elapsed * 1e3 : smoothedMs_ * 0.9 + elapsed * 1e3 * 0.1;
-    if (drawn_ % 15 == 0) window_.setTitle(viewerTitle(options_.sceneName, state_, smoothedMs_));
+    if (drawn_ % 15 == 0) {
+        std::string title = viewerTitle(options_.sceneName, state_, smoothedMs_);
+        if (auto d = difference_.value(); d && goodSplit_.on()) title += " (mean difference " + std::to_string(*d) + ")";
+        window_.setTitle(title);
+    }
     if (wantShot) finishScreenshot(shot);
     frameDone();
     return true;

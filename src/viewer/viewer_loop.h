@@ -19,6 +19,7 @@
 #include "render/scene.h"
 #include "viewer/control_file.h"
 #include "viewer/shader_watcher.h"
+#include "viewer/split_difference.h"
 #include "viewer/viewer_controls.h"
 #include "viewer/viewer_window.h"
 
@@ -52,12 +53,18 @@ class ViewerLoop {
     void apply(const ControlCommand& command, const std::string& line);
     void setSceneFlag(const std::string& option, const std::string& value);
     bool prepareRequested(); // adopts the requested state when it prepares; else reports and reverts
+    void prepareSides(const render::Scene& scene); // the left settings and, when split, the right's
+    // The mode whose scene is built: a side that samples textures needs the textured scene.
+    std::string sceneMode() const;
+    void applySplit(const ControlCommand& command);
+    void updateSplitDifference(bool now);
     // A mode that samples textures needs the scene `render --mode` would build for it (the default pattern
     // on procedural scenes): the scene is rebuilt when a request crosses between textured and untextured
     // modes, and by `set`. Throws what the rebuild or its prepare throws; false without a scene source.
     bool rebuildScene(const std::vector<std::pair<std::string, std::string>>& flags, bool keepView);
     void reloadShadersIfAsked();
     bool drawOneFrame(VkExtent2D extent, float elapsed);
+    gpu::Swapchain::Passes framePasses();
     void finishScreenshot(const Image8& shot);
     void frameDone();
 
@@ -69,6 +76,8 @@ class ViewerLoop {
     std::optional<ControlFile> control_;
     ViewerState state_;                  // what input asked for; settings may not have prepared yet
     render::DrawSettings good_;          // the last settings that prepared
+    SplitView goodSplit_;                // the last split that prepared (its right side)
+    SplitDifference difference_;
     std::vector<std::pair<std::string, std::string>> sceneFlags_; // `set` flags that built the scene
     bool sceneTextured_ = false; // built for a mode that samples textures
     int drawn_ = 0;

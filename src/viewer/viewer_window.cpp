@@ -30,6 +30,7 @@ ViewerWindow::ViewerWindow(int width, int height, const std::string& title) {
     glfwSetKeyCallback(window_, &ViewerWindow::onKey);
     glfwSetScrollCallback(window_, &ViewerWindow::onScroll);
     glfwSetCursorPosCallback(window_, &ViewerWindow::onCursor);
+    glfwSetMouseButtonCallback(window_, &ViewerWindow::onMouseButton);
 }
 
 ViewerWindow::~ViewerWindow() {
@@ -57,6 +58,11 @@ FrameInput ViewerWindow::poll() {
     else glfwPollEvents();
     FrameInput input = std::move(pending_);
     pending_ = {};
+    glfwGetCursorPos(window_, &input.cursorX, &input.cursorY);
+    int width = 0, height = 0;
+    glfwGetWindowSize(window_, &width, &height);
+    input.windowWidth = width;
+    input.leftDown = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
     return input;
 }
 
@@ -79,6 +85,11 @@ void ViewerWindow::onKey(GLFWwindow* window, int key, int, int action, int) {
 
 void ViewerWindow::onScroll(GLFWwindow* window, double, double dy) {
     static_cast<ViewerWindow*>(glfwGetWindowUserPointer(window))->pending_.scroll += dy;
+}
+
+void ViewerWindow::onMouseButton(GLFWwindow* window, int button, int action, int) {
+    auto* self = static_cast<ViewerWindow*>(glfwGetWindowUserPointer(window));
+    if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS) self->pending_.leftPressed = true;
 }
 
 void ViewerWindow::onCursor(GLFWwindow* window, double x, double y) {

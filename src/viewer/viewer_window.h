@@ -17,6 +17,11 @@ struct FrameInput {
     double dragX = 0, dragY = 0;  // cursor motion with the left button held (pixels)
     double panX = 0, panY = 0;    // with the right or middle button held
     double scroll = 0;            // wheel steps
+    // Where the cursor is, in window coordinates (not pixels: on a HiDPI screen they differ), and the
+    // window's width in the same units; the left button's state now and whether it went down this frame.
+    double cursorX = -1, cursorY = -1;
+    double windowWidth = 0;
+    bool leftDown = false, leftPressed = false;
 };
 
 class ViewerWindow {
@@ -42,6 +47,7 @@ class ViewerWindow {
     static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
     static void onScroll(GLFWwindow* window, double dx, double dy);
     static void onCursor(GLFWwindow* window, double x, double y);
+    static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
 
     GLFWwindow* window_ = nullptr;
     FrameInput pending_;

@@ -28,12 +28,7 @@ void replaceInFile(const std::filesystem::path& path, const std::string& from, c
 }
 } // namespace
 
-class Viewer : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        if (!haveXvfb()) FAIL() << "xvfb-run is missing: apt-get install xvfb (scripts/setup.sh does)";
-    }
-};
+class Viewer : public XvfbTest {};
 
 TEST_F(Viewer, ScreenshotMatchesTheHeadlessRender) {
     auto dir = outputDir("ViewerScreenshot");

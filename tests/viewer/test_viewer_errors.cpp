@@ -28,12 +28,7 @@ compare::Metrics againstHeadless(const std::filesystem::path& dir, const std::st
 }
 } // namespace
 
-class ViewerErrors : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        if (!haveXvfb()) FAIL() << "xvfb-run is missing: apt-get install xvfb (scripts/setup.sh does)";
-    }
-};
+class ViewerErrors : public XvfbTest {};
 
 TEST_F(ViewerErrors, FailedRequestsAreReportedAndTheLastGoodStateGoesOnDrawing) {
     auto dir = outputDir("ViewerErrorsRequests");
@@ -50,6 +45,12 @@ TEST_F(ViewerErrors, FailedRequestsAreReportedAndTheLastGoodStateGoesOnDrawing) 
         {"set normal " + (dir / "missing.png").string(), "missing.png: no such file"},
         {"set normal " + (dir / "corrupt.png").string(), "corrupt.png"},
         {"set texture nosuch", "unknown --texture 'nosuch'"},
+        // the split (issue 18): a right side that cannot draw leaves the split off, as it was
+        {"split variant flip-green", "cannot draw the split: the split's right side: variant 'flip-green'"},
+        {"split nosuch", "unknown mode 'nosuch'"},
+        {"split brdf nosuch", "unknown BRDF 'nosuch'"},
+        {"split sideways x", "split takes off, MODE"},
+        {"split-at 1.5", "'1.5' is not a number from 0 to 1"},
     };
     for (const auto& [line, reason] : failing) {
         std::size_t mark = viewer.output().size();

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include <gtest/gtest.h>
+
 namespace wrinkle::test {
 
 class ViewerProcess {
@@ -29,5 +31,13 @@ class ViewerProcess {
 
 // Every test here needs a real X server: xvfb-run from Debian's xvfb.
 bool haveXvfb();
+
+// The fixture of every viewer test: fails at once, saying what to install, where there is no xvfb-run.
+class XvfbTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        if (!haveXvfb()) FAIL() << "xvfb-run is missing: apt-get install xvfb (scripts/setup.sh does)";
+    }
+};
 
 } // namespace wrinkle::test
