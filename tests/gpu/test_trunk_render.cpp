@@ -82,7 +82,10 @@ TEST_F(GpuTest, FacingPixelEqualsTheBrdfInClosedForm) {
     for (const char* mode : {"fragment", "vertex"}) {
         for (Brdf brdf : {Brdf::BlinnPhong, Brdf::CookTorrance}) {
             Image8 image = render(scene, {mode, brdf, "none"}, 129, 129);
-            EXPECT_LE(centrePixelError(image, scene, brdf), 2) << mode << " " << render::brdfName(brdf);
+            const int error = centrePixelError(image, scene, brdf);
+            std::printf("%s %s: centre pixel %d steps from the independent BRDF\n", mode,
+                        render::brdfName(brdf).c_str(), error);
+            EXPECT_LE(error, 1) << mode << " " << render::brdfName(brdf); // measured 0 for all four
         }
     }
 }
@@ -124,7 +127,12 @@ TEST_F(GpuTest, MsaaAndLinearTargetsRender) {
     ImageF linear = renderLinear(scene, {"fragment", Brdf::BlinnPhong, "none"}, 65, 65);
     // The linear target holds the shading before sRGB encoding: compare the centre with the closed form.
     const glm::vec3 expected = facingShade(scene, Brdf::BlinnPhong);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(linear.at(32, 32, c), expected[c], 2e-3f);
+    for (int c = 0; c < 3; ++c) {
+        std::printf("linear centre channel %d: %.6f, independent BRDF %.6f\n", c, linear.at(32, 32, c), expected[c]);
+        // Measured at most 6.9e-5 off: the target is half float, whose step here is 1.2e-4; bound two steps
+        // (was 2e-3, 16 steps).
+        EXPECT_NEAR(linear.at(32, 32, c), expected[c], 2.5e-4f);
+    }
 }
 
 TEST_F(GpuTest, RenderSizeAboveTheDeviceLimitIsAClearError) {

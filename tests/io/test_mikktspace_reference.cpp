@@ -23,20 +23,21 @@ struct ReferenceCase {
     const char* reference;  // under mikktspace_reference/
     const char* input;      // under ../shared/assets
     bool inputHasTangents;  // then the builder is asked to regenerate them
+    std::size_t corners;    // corners compared: every index of the reference's primitives (measured)
 };
 
 const ReferenceCase kCases[] = {
-    {"NormalTangentTest", "NormalTangentTest_mikktspace.glb", "NormalTangentTest/NormalTangentTest.glb", false},
+    {"NormalTangentTest", "NormalTangentTest_mikktspace.glb", "NormalTangentTest/NormalTangentTest.glb", false, 3983},
     {"NormalTangentMirrorTest", "NormalTangentMirrorTest_mikktspace.glb",
-     "NormalTangentMirrorTest/NormalTangentMirrorTest.glb", true},
-    {"test_lights", "test_lights_mikktspace.glb", "mikktspace_reference/test_lights_mikktspace.glb", true},
-    {"fan_apex", "fan_apex_mikktspace.glb", "mikktspace_reference/fan_apex_input.glb", false},
+     "NormalTangentMirrorTest/NormalTangentMirrorTest.glb", true, 2770},
+    {"test_lights", "test_lights_mikktspace.glb", "mikktspace_reference/test_lights_mikktspace.glb", true, 3460},
+    {"fan_apex", "fan_apex_mikktspace.glb", "mikktspace_reference/fan_apex_input.glb", false, 78},
     {"normals_against_winding", "normals_against_winding_mikktspace.glb",
-     "mikktspace_reference/normals_against_winding_input.glb", false},
-    {"sharp_smoothed", "sharp_smoothed_mikktspace.glb", "mikktspace_reference/sharp_smoothed_input.glb", false},
-    {"degenerate_uv", "degenerate_uv_mikktspace.glb", "mikktspace_reference/degenerate_uv_input.glb", false},
-    {"mirrored_seams", "mirrored_seams_mikktspace.glb", "mikktspace_reference/mirrored_seams_input.glb", false},
-    {"displaced_sphere", "displaced_sphere_mikktspace.glb", "mikktspace_reference/displaced_sphere_input.glb", false},
+     "mikktspace_reference/normals_against_winding_input.glb", false, 373},
+    {"sharp_smoothed", "sharp_smoothed_mikktspace.glb", "mikktspace_reference/sharp_smoothed_input.glb", false, 147},
+    {"degenerate_uv", "degenerate_uv_mikktspace.glb", "mikktspace_reference/degenerate_uv_input.glb", false, 210},
+    {"mirrored_seams", "mirrored_seams_mikktspace.glb", "mikktspace_reference/mirrored_seams_input.glb", false, 1574},
+    {"displaced_sphere", "displaced_sphere_mikktspace.glb", "mikktspace_reference/displaced_sphere_input.glb", false, 2851},
 };
 
 GltfScene load(const std::string& relative, bool regenerate, TangentRule rule = TangentRule::MikkTSpace) {
@@ -89,7 +90,7 @@ TEST_P(MikkTSpaceReference, EveryCornerMatchesTheReference) {
     RecordProperty("samples", std::to_string(r.samples));
     RecordProperty("max_deg", std::to_string(r.maxDegrees));
     EXPECT_TRUE(r.comparable);
-    EXPECT_GT(r.samples, 0u);
+    EXPECT_EQ(r.samples, c.corners) << "corners compared (was: any number above 0)";
     EXPECT_EQ(r.positionMismatches, 0u);
     EXPECT_EQ(r.overTolerance, 0u) << "max " << r.maxDegrees << " deg";
     EXPECT_EQ(r.signDiffers, 0u);
