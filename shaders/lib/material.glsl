@@ -4,6 +4,7 @@
 #define WRINKLE_MATERIAL_GLSL
 
 #include "uniforms.h"
+#include "tangent_normal.glsl"
 
 layout(set = 1, binding = 0) uniform sampler2D baseColorMap; // _SRGB: sampling returns linear colour
 layout(set = 1, binding = 1) uniform sampler2D normalMap;    // _UNORM: texel c in [0,1], n = c * 2 - 1
@@ -33,11 +34,7 @@ void applyAlphaMask(float alpha) {
 // Slide "Normal Mapping in object/tangent space": sample the compressed normal and uncompress it,
 // n = c * 2 - 1, with glTF's normal scale on x and y. Green is +Y (OpenGL / glTF convention).
 vec3 sampleTangentNormal(vec2 uv) {
-    vec3 n = texture(normalMap, uv).rgb * 2.0 - 1.0;
-#ifdef VARIANT_FLIP_GREEN // the wrong way: a DirectX (green-down) map read as if it were OpenGL
-    n.y = -n.y;
-#endif
-    return n * vec3(object.maps.x, object.maps.x, 1.0);
+    return decodeTangentNormal(texture(normalMap, uv).rgb, object.maps.x);
 }
 
 // Slide "Bump Mapping": look into the height map at the surface position and its neighbours and estimate

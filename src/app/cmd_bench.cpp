@@ -12,8 +12,10 @@
 #include "app/render_request.h"
 #include "app/scene_builder.h"
 #include "core/error.h"
+#include "core/ray_tracer.h"
 #include "gpu/gpu_timer.h"
 #include "io/atomic_file.h"
+#include "render/trace_geometry.h"
 
 namespace wrinkle::app {
 
@@ -30,14 +32,33 @@ Prints median, p10 and p90 milliseconds per frame and the ratio of each median t
   --size WxH             target size (default 1024x1024)
   --frames N             timed frames per mode (default 200)
   --warmup N             untimed frames per mode first (default 10)
+  --bounces N, --samples N   raytrace's mirror bounces, pathtrace's paths per pixel (per frame)
   --json FILE            also write the results as JSON
+
+raytrace also prints rays per second: the rays the CPU reference tracer casts for the same image (primary,
+shadow and bounce rays, core/ray_tracer.h), over the GPU's median frame time.
 )";
 
 struct Result {
     std::string mode, brdf;
     double median = 0, p10 = 0, p90 = 0;
     uint64_t fragments = 0;
+    uint64_t rays = 0; // raytrace: per frame
 };
+
+// The rays one raytrace frame casts, counted by the CPU tracer that mirrors the GPU's (same scene, size).
+uint64_t raysPerFrame(const render::Scene& scene, const render::DrawSettings& settings, glm::ivec2 size) {
+    if (settings.mode != "raytrace") return 0;
+    TraceScene traced = render::makeTraceScene(scene);
+    TraceOptions options;
+    options.brdf = settings.brdf;
+    options.bounces = settings.bounces;
+    options.shadows = settings.variant != "no-shadows";
+    options.normalMaps = settings.variant != "ignore-normalmap";
+    TraceStats stats;
+    traceImage(traced, size.x, size.y, options, &stats);
+    return stats.rays;
+}
 
 double percentile(std::vector<double> values, double p) {
     std::sort(values.begin(), values.end());
@@ -101,6 +122,8 @@ int runBench(const std::vector<std::string>& argv) {
                 continue; // the variant does not apply to this mode
             }
             if (v != nullptr) settings.variant = variant;
+            settings.bounces = args.getInt("bounces", 2, 0, 16);
+            settings.samples = args.getInt("samples", 16, 1, 1 << 16);
             for (int i = 0; i < warmup; ++i) session->renderer().drawFrame(target, scene, settings, nullptr, false);
             std::vector<double> times;
             Result r{mode, render::findMode(mode).lit ? brdfName : "-"};
@@ -114,6 +137,7 @@ int runBench(const std::vector<std::string>& argv) {
             r.p10 = percentile(times, 0.1);
             r.p90 = percentile(times, 0.9);
             r.fragments = timer.fragmentInvocations().value_or(0);
+            r.rays = raysPerFrame(scene, settings, size);
             results.push_back(r);
         }
     }
@@ -122,11 +146,14 @@ int runBench(const std::vector<std::string>& argv) {
     double floor = results.front().median;
     std::printf("wrinkle bench: %dx%d, %zu triangles, %d frames after %d warm-up, on %s\n", size.x, size.y, triangles,
                 frames, warmup, session->deviceName().c_str());
-    std::printf("%-20s %-14s %10s %10s %10s %9s %12s\n", "mode", "brdf", "median ms", "p10 ms", "p90 ms", "vs flat",
-                "fragments");
-    for (const auto& r : results)
-        std::printf("%-20s %-14s %10.3f %10.3f %10.3f %8.2fx %12llu\n", r.mode.c_str(), r.brdf.c_str(), r.median, r.p10,
+    std::printf("%-20s %-14s %10s %10s %10s %9s %12s %10s\n", "mode", "brdf", "median ms", "p10 ms", "p90 ms",
+                "vs flat", "fragments", "Mrays/s");
+    for (const auto& r : results) {
+        std::printf("%-20s %-14s %10.3f %10.3f %10.3f %8.2fx %12llu", r.mode.c_str(), r.brdf.c_str(), r.median, r.p10,
                     r.p90, r.median / floor, (unsigned long long)r.fragments);
+        if (r.rays != 0) std::printf(" %10.2f", double(r.rays) / (r.median * 1e-3) / 1e6);
+        std::printf("\n");
+    }
 
     if (auto path = args.get("json")) {
         std::ostringstream json;
@@ -137,7 +164,8 @@ int runBench(const std::vector<std::string>& argv) {
             const auto& r = results[i];
             json << (i ? ", " : "") << "{\"mode\": \"" << r.mode << "\", \"brdf\": \"" << r.brdf
                  << "\", \"median_ms\": " << r.median << ", \"p10_ms\": " << r.p10 << ", \"p90_ms\": " << r.p90
-                 << ", \"ratio_to_flat\": " << r.median / floor << ", \"fragments\": " << r.fragments << "}";
+                 << ", \"ratio_to_flat\": " << r.median / floor << ", \"fragments\": " << r.fragments
+                 << ", \"rays_per_frame\": " << r.rays << "}";
         }
         json << "]}\n";
         io::TemporaryFile file(*path);

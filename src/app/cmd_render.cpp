@@ -19,13 +19,17 @@ Renders a scene headless (lavapipe or any Vulkan 1.3 device) and writes it by ex
 )";
 
 Image8 contactSheet(render::RenderSession& session, glm::ivec2 cell, VkSampleCountFlagBits samples,
-                    const render::Scene& scene) {
+                    const render::Scene& scene, const render::DrawSettings& requested) {
     std::vector<io::LabelledImage> cells;
     for (const auto& mode : render::modes()) {
         for (Brdf brdf : {Brdf::BlinnPhong, Brdf::CookTorrance}) {
             if (!mode.lit && brdf == Brdf::CookTorrance) continue; // the BRDF does not show
             std::string label = mode.name + (mode.lit ? " / " + render::brdfName(brdf) : "");
-            cells.push_back({label, session.render(scene, {mode.name, brdf, "none"}, cell.x, cell.y, samples)});
+            render::DrawSettings settings = requested; // the ray tracers' --bounces, --samples and --seed
+            settings.mode = mode.name;
+            settings.brdf = brdf;
+            settings.variant = "none";
+            cells.push_back({label, session.render(scene, settings, cell.x, cell.y, samples)});
         }
     }
     return io::composeContactSheet(cells, 4);
@@ -51,7 +55,8 @@ int runRender(const std::vector<std::string>& rawArgs) {
     std::string what = request.settings.mode + ", " + render::brdfName(request.settings.brdf);
     int w = request.size.x, h = request.size.y;
     if (request.allModes) {
-        io::writeImage(path, contactSheet(*session, request.size, request.samples, request.scene));
+        io::writeImage(path,
+                       contactSheet(*session, request.size, request.samples, request.scene, request.settings));
         what = "contact sheet of every mode";
     } else if (linear) {
         io::writeImage(path, session->renderLinear(request.scene, request.settings, w, h, request.samples));

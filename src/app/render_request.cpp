@@ -7,7 +7,7 @@
 namespace wrinkle::app {
 
 std::set<std::string> renderOptionNames() {
-    std::set<std::string> names{"mode", "brdf", "variant", "size", "msaa", "output"};
+    std::set<std::string> names{"mode", "brdf", "variant", "size", "msaa", "output", "bounces", "samples", "seed"};
     names.insert(sceneOptionNames().begin(), sceneOptionNames().end());
     names.insert(gpuOptionNames().begin(), gpuOptionNames().end());
     return names;
@@ -24,11 +24,13 @@ const char* renderOptionsHelp() {
     return R"(rendering:
   --mode NAME            flat, vertex, fragment (default), bump, normalmap-object, normalmap-tangent,
                          debug-normal, debug-tangent, debug-bitangent, debug-handedness, debug-uv,
-                         debug-normalmap-texel, debug-height
+                         debug-normalmap-texel, debug-height, raytrace (Whitted: shadows, mirror bounces)
   --brdf NAME            blinn-phong (default), cook-torrance
   --variant NAME         a wrong way the lecture warns about, to measure it: none (default),
                          normalize-per-vertex, no-fragment-normalize (fragment, bump, normalmap-*),
-                         srgb-normalmap (normalmap-*), flip-green, ignore-handedness (bump, normalmap-*)
+                         srgb-normalmap (normalmap-*), flip-green, ignore-handedness (bump, normalmap-*),
+                         no-shadows, ignore-normalmap (raytrace)
+  --bounces N            raytrace: mirror bounces after the primary hit, 0-16 (default 2)
   --all-modes            render every mode x BRDF into one labelled contact sheet
   --size WxH             image size, or each cell's size with --all-modes (default 512x512; sheet 256x256)
   --msaa N               1 (default) or 4 samples per pixel
@@ -55,6 +57,9 @@ RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive) {
     } catch (const Error& e) {
         throw UsageError(e.what()); // a variant for another mode is a usage error
     }
+    settings.bounces = args.getInt("bounces", 2, 0, 16);
+    settings.samples = args.getInt("samples", 16, 1, 1 << 16);
+    settings.seed = args.getInt("seed", 0, 0, 1 << 30);
     request.size = args.getSize("size", request.allModes ? glm::ivec2(256, 256) : glm::ivec2(512, 512), 1 << 16);
     int msaa = args.getInt("msaa", 1, 1, 4);
     if (msaa != 1 && msaa != 4) throw UsageError("--msaa must be 1 or 4");

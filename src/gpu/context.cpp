@@ -196,6 +196,8 @@ void Context::createDevice(bool presentation) {
     VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
+    // Required by Vulkan 1.3; glslang's SPIR-V 1.6 gives compute shaders LocalSizeId, which needs it.
+    features13.maintenance4 = VK_TRUE;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     features.pNext = &features13;
     features.features.samplerAnisotropy = supported.features.samplerAnisotropy;

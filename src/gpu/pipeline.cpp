@@ -50,7 +50,7 @@ Handle<VkPipeline> createGraphicsPipeline(const Context& context, const Pipeline
 
     VkVertexInputBindingDescription binding{0, desc.vertexLayout.stride, VK_VERTEX_INPUT_RATE_VERTEX};
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vertexInput.vertexBindingDescriptionCount = 1;
+    vertexInput.vertexBindingDescriptionCount = desc.vertexLayout.stride == 0 ? 0 : 1;
     vertexInput.pVertexBindingDescriptions = &binding;
     vertexInput.vertexAttributeDescriptionCount = uint32_t(desc.vertexLayout.attributes.size());
     vertexInput.pVertexAttributeDescriptions = desc.vertexLayout.attributes.data();
@@ -69,8 +69,9 @@ Handle<VkPipeline> createGraphicsPipeline(const Context& context, const Pipeline
     VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
     multisample.rasterizationSamples = desc.samples;
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    depth.depthTestEnable = desc.depthFormat != VK_FORMAT_UNDEFINED;
-    depth.depthWriteEnable = desc.depthFormat != VK_FORMAT_UNDEFINED;
+    // depthTest false: a full-screen pass inside a rendering that has a depth attachment leaves it alone.
+    depth.depthTestEnable = desc.depthTest && desc.depthFormat != VK_FORMAT_UNDEFINED;
+    depth.depthWriteEnable = desc.depthTest && desc.depthFormat != VK_FORMAT_UNDEFINED;
     depth.depthCompareOp = VK_COMPARE_OP_LESS;
     VkPipelineColorBlendAttachmentState blendAttachment{};
     if (desc.alphaBlend) {
@@ -113,6 +114,20 @@ Handle<VkPipeline> createGraphicsPipeline(const Context& context, const Pipeline
     VkPipeline pipeline = VK_NULL_HANDLE;
     timings::Scope timed("pipeline");
     WRINKLE_VK(vkCreateGraphicsPipelines(context.device(), desc.cache, 1, &info, nullptr, &pipeline));
+    VkDevice device = context.device();
+    return {pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); }};
+}
+
+Handle<VkPipeline> createComputePipeline(const Context& context, const std::vector<uint32_t>& spirv,
+                                         VkPipelineLayout layout, VkPipelineCache cache) {
+    auto module = createShaderModule(context, spirv);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
+                  "main", nullptr};
+    info.layout = layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    timings::Scope timed("pipeline");
+    WRINKLE_VK(vkCreateComputePipelines(context.device(), cache, 1, &info, nullptr, &pipeline));
     VkDevice device = context.device();
     return {pipeline, [device](VkPipeline p) { vkDestroyPipeline(device, p, nullptr); }};
 }

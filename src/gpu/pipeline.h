@@ -27,9 +27,14 @@ struct PipelineDesc {
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;
     VkPipelineCache cache = VK_NULL_HANDLE; // the process's PipelineCache (gpu/pipeline_cache.h), if any
+    bool depthTest = true;
 };
 
+// A desc whose vertexLayout has stride 0 draws without a vertex buffer (gl_VertexIndex only), and depthTest
+// false leaves the depth attachment untouched (a full-screen pass).
 Handle<VkPipeline> createGraphicsPipeline(const Context& context, const PipelineDesc& desc);
+Handle<VkPipeline> createComputePipeline(const Context& context, const std::vector<uint32_t>& spirv,
+                                         VkPipelineLayout layout, VkPipelineCache cache = VK_NULL_HANDLE);
 Handle<VkShaderModule> createShaderModule(const Context& context, const std::vector<uint32_t>& spirv);
 Handle<VkDescriptorSetLayout> createDescriptorSetLayout(const Context& context,
                                                         const std::vector<VkDescriptorSetLayoutBinding>& bindings);

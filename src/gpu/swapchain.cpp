@@ -201,6 +201,14 @@ void Swapchain::record(Frame& frame, uint32_t imageIndex, const float clear[4], 
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     WRINKLE_VK(vkBeginCommandBuffer(cmd, &begin));
+    if (passes.beforeRendering) {
+        try {
+            passes.beforeRendering(cmd, uint32_t(&frame - frames_));
+        } catch (...) {
+            vkEndCommandBuffer(cmd); // never left recording: the caller records anew
+            throw;
+        }
+    }
     beginAttachments(cmd, frame, imageIndex, clear);
     bool rendering = true;
     try {

@@ -43,6 +43,8 @@ class Swapchain {
     // before this is called. Should a pass throw anyway, the frame is still submitted and presented (cleared,
     // with nothing drawn), so its fence, semaphores and image stay consistent, and the error is rethrown.
     struct Passes {
+        // Recorded before any rendering begins (the ray tracers' compute dispatch); may be empty.
+        std::function<void(VkCommandBuffer, uint32_t frameSlot)> beforeRendering;
         std::function<void(VkCommandBuffer, uint32_t frameSlot)> scene;
         std::function<void(VkCommandBuffer, uint32_t frameSlot)> overlay; // may be empty
         bool overlayInScreenshot = false;

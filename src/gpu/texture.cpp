@@ -138,4 +138,16 @@ Texture::Texture(const Context& context, const TextureDesc& desc, const void* te
     sampler_ = createSampler(context, desc, levels);
 }
 
+Handle<VkSampler> createTrilinearSampler(const Context& context, VkSamplerAddressMode addressMode) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = info.minFilter = VK_FILTER_LINEAR;
+    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    info.addressModeU = info.addressModeV = info.addressModeW = addressMode;
+    info.maxLod = VK_LOD_CLAMP_NONE;
+    VkSampler sampler = VK_NULL_HANDLE;
+    WRINKLE_VK(vkCreateSampler(context.device(), &info, nullptr, &sampler));
+    VkDevice device = context.device();
+    return {sampler, [device](VkSampler s) { vkDestroySampler(device, s, nullptr); }};
+}
+
 } // namespace wrinkle::gpu

@@ -59,6 +59,11 @@ class Texture {
     Handle<VkSampler> sampler_;
 };
 
+// Trilinear filtering without anisotropy, any number of mip levels: what the ray tracers' compute shaders
+// sample with (explicit gradients). llvmpipe's anisotropic path takes the footprint from neighbouring
+// invocations, which in a compute shader are other pixels' rays (measured: an edge pixel read the 1x1 mip).
+Handle<VkSampler> createTrilinearSampler(const Context& context, VkSamplerAddressMode addressMode);
+
 // The float format heights are sampled from on this device: R32_SFLOAT when it can be filtered and
 // blitted, else R16_SFLOAT (filtering and blits of R16_SFLOAT are required by the Vulkan spec).
 VkFormat heightTextureFormat(const Context& context);

@@ -1,6 +1,7 @@
 #include "render/material_cache.h"
 
 #include <cstring>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "gpu/check.h"
@@ -119,6 +120,12 @@ MaterialCache::SetKey MaterialCache::setKey(const MaterialMaps& maps, bool norma
     return {base, normal, height, normalAsSrgb, maps.clampToEdge};
 }
 
+std::array<VkDescriptorImageInfo, 2> MaterialCache::preparedImages(const MaterialMaps& maps, bool normalAsSrgb) const {
+    auto it = images_.find(setKey(maps, normalAsSrgb));
+    if (it == images_.end()) throw std::logic_error("preparedImages of a material prepare() did not make");
+    return it->second;
+}
+
 VkDescriptorSet MaterialCache::preparedSet(const MaterialMaps& maps, bool normalAsSrgb) const {
     auto it = sets_.find(setKey(maps, normalAsSrgb));
     return it == sets_.end() ? VK_NULL_HANDLE : it->second;
@@ -152,6 +159,7 @@ void MaterialCache::prepare(const MaterialMaps& maps, bool normalAsSrgb, gpu::Up
     }
     vkUpdateDescriptorSets(context_.device(), kBindings, writes, 0, nullptr);
     sets_.emplace(key, set);
+    images_.emplace(key, std::array<VkDescriptorImageInfo, 2>{infos[0], infos[1]});
 }
 
 } // namespace wrinkle::render

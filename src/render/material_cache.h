@@ -2,6 +2,7 @@
 // (set 1: base colour, normal map, height map) per combination the scene draws.
 #pragma once
 
+#include <array>
 #include <map>
 #include <memory>
 #include <tuple>
@@ -25,6 +26,9 @@ class MaterialCache {
     void prepare(const MaterialMaps& maps, bool normalAsSrgb, gpu::UploadBatch& uploads);
     // The set prepare() made for `maps`, or VK_NULL_HANDLE when it was not prepared.
     VkDescriptorSet preparedSet(const MaterialMaps& maps, bool normalAsSrgb) const;
+    // The base-colour and normal-map textures prepare() made for `maps` (the ray tracers bind them in a set
+    // of their own); throws std::logic_error when it was not prepared.
+    std::array<VkDescriptorImageInfo, 2> preparedImages(const MaterialMaps& maps, bool normalAsSrgb) const;
 
   private:
     enum class Kind { BaseColor, Normal, NormalAsSrgb, Height };
@@ -41,6 +45,7 @@ class MaterialCache {
     std::vector<std::shared_ptr<const void>> owners_;
     std::map<std::tuple<const void*, Kind, bool>, gpu::Texture> textures_;
     std::map<SetKey, VkDescriptorSet> sets_;
+    std::map<SetKey, std::array<VkDescriptorImageInfo, 2>> images_;
     std::shared_ptr<const Image8> white_, flatNormal_;
     std::shared_ptr<const ImageF> zeroHeight_;
 };

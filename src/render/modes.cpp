@@ -31,9 +31,14 @@ const std::vector<ModeInfo>& modes() {
             {"debug-height", "DEBUG_HEIGHT"}};
         for (const auto& [name, define] : debugViews)
             t.push_back({name, "debug", "(debug view)", {define}, false, true, true, true});
+        // Slide "Illumination models", the global half: "they all need a normal vector at the illumination point".
+        ModeInfo raytrace{"raytrace", "raytrace", "Illumination models (global): ray tracing (Whitted 1980)", {},
+                          true, true, true};
+        raytrace.traced = true;
+        t.push_back(raytrace);
         for (ModeInfo& m : t) // the shaders that call sampleTangentNormal or read normalMap (shaders/*.frag)
-            m.samplesNormalMap =
-                m.name == "normalmap-object" || m.name == "normalmap-tangent" || m.name == "debug-normalmap-texel";
+            m.samplesNormalMap = m.name == "normalmap-object" || m.name == "normalmap-tangent" ||
+                                 m.name == "debug-normalmap-texel" || m.traced;
         return t;
     }();
     return table;
@@ -47,6 +52,7 @@ const std::vector<VariantInfo>& variants() {
     unitVaryings.insert(unitVaryings.end(), {"debug-normal", "debug-tangent", "debug-bitangent"});
     const std::vector<std::string> normalMapped = {"normalmap-object", "normalmap-tangent", "debug-normalmap-texel"};
     const std::vector<std::string> framed = {"bump", "normalmap-object", "normalmap-tangent"};
+    const std::vector<std::string> traced = {"raytrace"};
     static const std::vector<VariantInfo> table = {
         {"normalize-per-vertex", "VARIANT_NORMALIZE_PER_VERTEX", perFragment,
          "Vertex - Light / View Position: do NOT normalize!"},
@@ -57,6 +63,10 @@ const std::vector<VariantInfo>& variants() {
         {"flip-green", "VARIANT_FLIP_GREEN", framed, "green = +Y (OpenGL / glTF) — read the map's convention"},
         {"ignore-handedness", "VARIANT_IGNORE_HANDEDNESS", framed,
          "bitangent = cross(N, T) * w — mirrored UVs need the handedness"},
+        // The ray tracers' own switches, real variants so that the oracle tests have twins that run the mode.
+        {"no-shadows", "VARIANT_NO_SHADOWS", traced, "a hit sees a light only when nothing lies between them"},
+        {"ignore-normalmap", "VARIANT_IGNORE_NORMALMAP", traced,
+         "the normal a global model needs is the normal-mapped one (the interpolated N alone: `fragment`)"},
     };
     return table;
 }

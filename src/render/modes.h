@@ -11,7 +11,7 @@ namespace wrinkle::render {
 
 struct ModeInfo {
     std::string name;           // command-line name, e.g. "fragment"
-    std::string shaderStem;     // shaders/<stem>.vert and shaders/<stem>.frag
+    std::string shaderStem;     // shaders/<stem>.vert and shaders/<stem>.frag (traced: shaders/<stem>.comp)
     std::string slide;          // the lecture slide it implements
     std::vector<std::string> defines;
     bool lit = true;            // false: the BRDF choice does not matter (flat, debug views)
@@ -19,6 +19,8 @@ struct ModeInfo {
     bool needsTangents = false; // reads the per-vertex tangent frame
     bool debugView = false;
     bool samplesNormalMap = false; // reads the material's normal map (the others need not decode one)
+    bool traced = false;      // a ray tracer (render/trace_pass.h): shaders/<stem>.comp, no raster pipeline
+    bool progressive = false; // sums samples over frames (the path tracer)
 };
 
 struct VariantInfo {

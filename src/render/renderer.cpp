@@ -108,6 +108,8 @@ VkPipeline Renderer::pipeline(const PipelineKey& key) {
 
 std::optional<std::string> Renderer::reloadShaders() {
     compiler_.clearCache();
+    if (trace_)
+        if (auto error = trace_->reloadShaders()) return error;
     std::map<PipelineKey, gpu::Handle<VkPipeline>> rebuilt;
     try {
         for (const auto& entry : pipelines_) rebuilt.emplace(entry.first, buildPipeline(entry.first));
@@ -119,8 +121,14 @@ std::optional<std::string> Renderer::reloadShaders() {
     return std::nullopt;
 }
 
+TracePass& Renderer::tracePass() {
+    if (!trace_) trace_ = std::make_unique<TracePass>(context_, compiler_, pipelineCache_, materials_);
+    return *trace_;
+}
+
 void Renderer::preparePipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples) {
     findVariant(settings.variant, settings.mode); // checks the mode and that the variant applies to it
+    if (findMode(settings.mode).traced) return tracePass().preparePipelines(settings, colorFormat, samples);
     for (bool baseTexture : {false, true})
         pipeline({settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples), false,
                   baseTexture});
@@ -136,7 +144,10 @@ void Renderer::prepare(const Scene& scene, const DrawSettings& settings, VkForma
         if (object.mesh->indices.empty() || object.mesh->vertices.empty()) throw Error("cannot draw an empty mesh");
     }
     // Pipelines first: a shader that does not compile fails the request before anything is uploaded.
-    for (const SceneObject& object : scene.objects) pipeline(pipelineKey(settings, colorFormat, samples, object));
+    if (mode.traced)
+        tracePass().preparePipelines(settings, colorFormat, samples);
+    else
+        for (const SceneObject& object : scene.objects) pipeline(pipelineKey(settings, colorFormat, samples, object));
     timings::Scope timed("upload");
     gpu::UploadBatch uploads(context_);
     try {
@@ -149,6 +160,7 @@ void Renderer::prepare(const Scene& scene, const DrawSettings& settings, VkForma
         throw;
     }
     uploads.submitAndWait();
+    if (mode.traced) return trace_->prepare(scene, settings, colorFormat, samples);
     ensureUniformCapacity(scene.objects.size());
 }
 
@@ -219,6 +231,10 @@ std::vector<Renderer::DrawItem> Renderer::preparedDraws(const Scene& scene, cons
 void Renderer::recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCountFlagBits samples, float aspect,
                            const Scene& scene, const DrawSettings& settings, uint32_t frameSlot) {
     if (frameSlot >= kMaxFrameSlots) throw std::logic_error("frame slot out of range");
+    if (findMode(settings.mode).traced) {
+        if (!trace_) throw std::logic_error("recordDraws without a prepare() of mode " + settings.mode);
+        return trace_->recordResolve(cmd, colorFormat, samples);
+    }
     UniformSlot& slot = slots_[frameSlot];
     if (slot.capacity < scene.objects.size()) throw std::logic_error("recordDraws before prepare(): uniform slots");
     std::vector<DrawItem> items = preparedDraws(scene, settings, colorFormat, samples); // before any command
@@ -242,6 +258,13 @@ void Renderer::recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCo
     slot.buffer.flush();
 }
 
+void Renderer::recordBeforeRendering(VkCommandBuffer cmd, VkExtent2D extent, const Scene& scene,
+                                     const DrawSettings& settings, uint32_t frameSlot) {
+    if (!findMode(settings.mode).traced) return;
+    if (!trace_) throw std::logic_error("recordBeforeRendering without a prepare() of mode " + settings.mode);
+    trace_->recordTrace(cmd, scene, settings, extent, frameSlot);
+}
+
 void Renderer::drawFrame(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings,
                          const gpu::GpuTimer* timer, bool readback) {
     const auto& desc = target.desc();
@@ -254,6 +277,7 @@ void Renderer::drawFrame(gpu::RenderTarget& target, const Scene& scene, const Dr
     timings::Scope timed("draw");
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         if (timer != nullptr) timer->begin(cmd);
+        recordBeforeRendering(cmd, {desc.width, desc.height}, scene, settings, 0);
         target.beginRendering(cmd, clear);
         recordDraws(cmd, format, desc.samples, aspect, scene, settings, 0);
         target.endRendering(cmd);

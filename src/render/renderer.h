@@ -18,6 +18,7 @@
 #include "render/material_cache.h"
 #include "render/modes.h"
 #include "render/scene.h"
+#include "render/trace_pass.h"
 #include "render/uniform_abi.h"
 
 namespace wrinkle::render {
@@ -26,6 +27,10 @@ struct DrawSettings {
     std::string mode = "fragment";
     Brdf brdf = Brdf::BlinnPhong;
     std::string variant = "none";
+    int bounces = 2;          // raytrace: mirror bounces after the primary hit; pathtrace: unused (Russian roulette)
+    int samples = 16;         // pathtrace: paths per pixel
+    bool progressive = false; // pathtrace: one sample a frame, summed until the view changes (the viewer)
+    int seed = 0;             // pathtrace: another seed, another (deterministic) random sequence per pixel
     bool operator==(const DrawSettings&) const = default;
 };
 
@@ -62,6 +67,11 @@ class Renderer {
     void recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCountFlagBits samples, float aspect,
                      const Scene& scene, const DrawSettings& settings, uint32_t frameSlot = 0);
 
+    // Records what must come before the rendering of a frame (the ray tracers' compute pass; nothing for the
+    // raster modes), for a target of `extent`. Needs a prepare() of the same scene and settings.
+    void recordBeforeRendering(VkCommandBuffer cmd, VkExtent2D extent, const Scene& scene, const DrawSettings& settings,
+                               uint32_t frameSlot = 0);
+
     // Headless: clear, draw, optionally read back, and wait. With a timer, the timed stretch is the
     // rendering alone (clear + draws), not the readback.
     void drawFrame(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings,
@@ -72,7 +82,10 @@ class Renderer {
     ImageF renderLinear(gpu::RenderTarget& target, const Scene& scene, const DrawSettings& settings);
 
     // Builds (and caches) the pipeline now; compile errors surface here with glslang's messages.
+    // (The traced modes build their compute and resolve pipelines, counted by tracedPipelinesReady.)
     void preparePipeline(const DrawSettings& settings, VkFormat colorFormat, VkSampleCountFlagBits samples);
+    // Samples the path tracer has summed for the image on screen (the viewer's title; 0 for other modes).
+    int accumulatedSamples() const { return trace_ ? trace_->accumulatedSamples() : 0; }
     // Hot reload: recompiles every pipeline in use from the shader files. On a compile error it returns
     // glslang's message and keeps the previous pipelines, so drawing goes on.
     std::optional<std::string> reloadShaders();
@@ -100,6 +113,7 @@ class Renderer {
     static PipelineKey pipelineKey(const DrawSettings& settings, VkFormat colorFormat,
                                    VkSampleCountFlagBits samples, const SceneObject& object);
     VkPipeline pipeline(const PipelineKey& key);
+    TracePass& tracePass();
     gpu::Handle<VkPipeline> buildPipeline(const PipelineKey& key);
     const GpuMesh& uploadMesh(const std::shared_ptr<const Mesh>& mesh);
     void ensureUniformCapacity(std::size_t objectCount);
@@ -118,6 +132,7 @@ class Renderer {
     std::map<PipelineKey, gpu::Handle<VkPipeline>> pipelines_;
     std::map<const Mesh*, std::pair<std::shared_ptr<const Mesh>, GpuMesh>> meshes_;
     UniformSlot slots_[kMaxFrameSlots];
+    std::unique_ptr<TracePass> trace_; // made on the first traced mode's prepare
     VkDeviceSize uniformStride_ = 0;
 };
 

@@ -35,6 +35,7 @@ ViewerLoop::ViewerLoop(ViewerWindow& window, render::RenderSession& session, Vie
                                          options_.presentMode);
     if (options_.control) control_.emplace(*options_.control);
     state_.settings = good_ = options_.settings;
+    state_.settings.progressive = good_.progressive = true; // the path tracer refines while the view holds still
     state_.initialCamera = options_.scene.camera;
     state_.initialLight = options_.scene.light.position;
     state_.animateLight = options_.animateLight;
@@ -233,6 +234,11 @@ void ViewerLoop::reloadShadersIfAsked() {
 gpu::Swapchain::Passes ViewerLoop::framePasses() {
     gpu::Swapchain::Passes passes;
     render::DrawSettings right = rightSettings(good_, goodSplit_);
+    // The ray tracers trace before the rendering begins (one traced image: the left side's, or else the right's).
+    passes.beforeRendering = [this, right](VkCommandBuffer cmd, uint32_t slot) {
+        const render::DrawSettings& traced = render::findMode(good_.mode).traced || !goodSplit_.on() ? good_ : right;
+        session_.renderer().recordBeforeRendering(cmd, swapchain_->extent(), options_.scene, traced, slot);
+    };
     passes.scene = [this, right](VkCommandBuffer cmd, uint32_t slot) {
         VkExtent2D size = swapchain_->extent();
         uint32_t divider = goodSplit_.on() ? dividerColumn(state_.split, size.width) : size.width;

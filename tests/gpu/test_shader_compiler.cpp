@@ -11,7 +11,7 @@
 namespace wrinkle::test {
 
 TEST_F(GpuTest, EveryModeBrdfAndVariantCompilesAndBuildsAPipeline) {
-    int built = 0;
+    int built = 0, traced = 0;
     render::Renderer fresh(context(), compiler()); // its own pipeline map: nothing another test built counts
     for (const auto& mode : render::modes()) {
         for (Brdf brdf : {Brdf::BlinnPhong, Brdf::CookTorrance}) {
@@ -23,16 +23,19 @@ TEST_F(GpuTest, EveryModeBrdfAndVariantCompilesAndBuildsAPipeline) {
                                                            VK_SAMPLE_COUNT_1_BIT))
                     << mode.name << " " << render::brdfName(brdf) << " " << variant;
                 ++built;
+                traced += mode.traced;
             }
         }
     }
-    // Counted by hand from the tables (render/modes.cpp): 13 modes, and variants applying to 4 (normalize-per-
+    // Counted by hand from the tables (render/modes.cpp): 14 modes, and variants applying to 4 (normalize-per-
     // vertex) + 7 (no-fragment-normalize, debug views included) + 3 (srgb-normalmap) + 3 (flip-green) + 3
-    // (ignore-handedness) modes: (13 + 20) x 2 BRDFs = 66 combinations. A variant dropped from a mode fails.
-    EXPECT_EQ(built, 66);
-    // Each combination is a pipeline of its own (x2: with and without a base-colour texture), none folded
-    // into another: the defines reach the key.
-    EXPECT_EQ(fresh.pipelineCount(), std::size_t(2 * built));
+    // (ignore-handedness) + 1 (no-shadows: raytrace) + 1 (ignore-normalmap: raytrace) modes: (14 + 22) x 2
+    // BRDFs = 72 combinations, 6 of them traced. A variant dropped from a mode fails.
+    EXPECT_EQ(built, 72);
+    EXPECT_EQ(traced, 6);
+    // Each raster combination is a pipeline of its own (x2: with and without a base-colour texture), none
+    // folded into another: the defines reach the key. The traced ones build compute pipelines instead.
+    EXPECT_EQ(fresh.pipelineCount(), std::size_t(2 * (built - traced)));
 }
 
 TEST(ShaderCompiler, ErrorsNameTheFileAndLine) {

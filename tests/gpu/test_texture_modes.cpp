@@ -1,5 +1,6 @@
 // Slides "Bump Mapping", "Normal Mapping in object space / in tangent space": the three texture-space modes
 // agree where the lecture says they must, and every wrong-way variant is caught by the same comparison.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -108,6 +109,9 @@ TEST_F(TextureModes, EveryVariantDiffersMeasurablyFromTheCorrectMode) {
         {"ignore-handedness", 10.0},     // measured 14.6-17.1
     };
     for (const auto& variant : render::variants()) {
+        bool tracedOnly = std::all_of(variant.modes.begin(), variant.modes.end(),
+                                      [](const std::string& m) { return render::findMode(m).traced; });
+        if (tracedOnly) continue; // the ray tracers' variants are the twins of test_ray_tracing.cpp
         ASSERT_TRUE(floors.count(variant.name)) << "no floor for the new variant " << variant.name;
         double floor = floors.at(variant.name);
         const render::Scene& scene = variant.name == "ignore-handedness"      ? mirrored
