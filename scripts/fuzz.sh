@@ -5,13 +5,13 @@
 # build/fuzz/corpus/<target>; what a fuzzer finds lands in build/fuzz/artifacts/<target>/. A finding becomes a
 # regression: fix the code, copy the input to tests/fuzz/regressions/<target>/ and pin its answer in
 # tests/fuzz/regressions/outcomes.txt (tests/badinput/test_fuzz_regressions.cpp). Not part of scripts/test.sh.
-# Usage: scripts/fuzz.sh [SECONDS] [TARGET ...]     targets: gltf png jpeg heightmap compare (default: all)
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET ...]  targets: gltf tangents png jpeg heightmap compare (default: all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(gltf png jpeg heightmap compare)
+[ ${#targets[@]} -eq 0 ] && targets=(gltf tangents png jpeg heightmap compare)
 assets="$(cd .. && pwd)/shared/assets"
 [ -d "$assets" ] || { echo "fuzz.sh: $assets is missing (the seeds)" >&2; exit 2; }
 
@@ -21,10 +21,11 @@ nice -n 5 cmake --build --preset fuzz -j "$(nproc)"
 out=build/fuzz
 seeds="$out/seeds"
 rm -rf "$seeds"
-mkdir -p "$seeds"/{gltf,png,jpeg,heightmap,compare}
+mkdir -p "$seeds"/{gltf,tangents,png,jpeg,heightmap,compare}
 for f in $(find "$assets" -type f \( -name '*.gltf' -o -name '*.glb' \) -size -256k); do
   cp "$f" "$seeds/gltf/$(echo "${f#"$assets"/}" | tr '/' '_')"
 done
+cp "$seeds"/gltf/* "$seeds/tangents/"
 images=$(find "$assets" tests/io/data tests/golden -type f \( -name '*.png' -o -name '*.jpg' \) -size -64k)
 for f in $images; do
   name="$(echo "$f" | tr '/' '_')"
@@ -49,11 +50,9 @@ for t in "${targets[@]}"; do
   regressions=tests/fuzz/regressions/$t
   [ -d "$regressions" ] || regressions=
   dict=tests/fuzz/dict/images.dict
-  case "$t" in gltf) dict=tests/fuzz/dict/gltf.dict ;; png) dict=tests/fuzz/dict/png.dict ;;
+  case "$t" in gltf|tangents) dict=tests/fuzz/dict/gltf.dict ;; png) dict=tests/fuzz/dict/png.dict ;;
                jpeg) dict=tests/fuzz/dict/jpeg.dict ;; esac
-  max_len=65536
-  [ "$t" = gltf ] && max_len=262144
-  [ "$t" = compare ] && max_len=131072
+  case "$t" in gltf|tangents) max_len=262144 ;; compare) max_len=131072 ;; *) max_len=65536 ;; esac
   echo "== fuzz_$t for ${seconds}s (dictionary $dict)"
   # -timeout: an input that takes 10 s is a hang; -rss_limit_mb: 2 GiB, libFuzzer's default, said out loud.
   nice -n 10 "$out/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=$max_len \

@@ -42,9 +42,51 @@ bool validDepth(int colour, int depth) {
     }
 }
 
+// Where a chunk stands among the others: PLTE and tRNS mean something only in their place (§5.6), and
+// libpng (which reads interlaced files and every header) takes them by these rules; this reader must take
+// them alike, or one file has two sizes or two palettes (the differences found by the PNG fuzzer: a second
+// PLTE, a tRNS after the image data, a tRNS naming more entries than a 4-bit palette can use).
+struct ChunkOrder {
+    bool sawImageData = false, sawPalette = false, sawTransparency = false;
+};
+
+// PLTE (§11.2.3): a second one is an error; one after the image data, or in a grey image, is ignored; a
+// palette image's palette is cut to the 2^depth entries its indices can name.
+bool takePalette(const unsigned char* data, std::uint32_t length, ChunkOrder& order, Chunks& out,
+                 std::string& error) {
+    const Header& h = out.header;
+    if (order.sawPalette) return error = "a second PLTE chunk", false;
+    if (order.sawImageData) return true;
+    order.sawPalette = true;
+    if (!(h.colour & 2)) return true; // grey: no palette
+    if (length == 0) return error = "malformed PLTE chunk (empty)", false;
+    if (length % 3 != 0 || length > 768) {
+        if (h.colour == 3) return error = "malformed PLTE chunk", false;
+        return true; // a suggested palette of an RGB image, not used
+    }
+    const std::size_t entries = std::min<std::size_t>(length / 3, h.colour == 3 ? std::size_t(1) << h.depth : 256);
+    out.palette.assign(data, data + 3 * entries);
+    return true;
+}
+
+// tRNS (§11.3.2): used only before the image data, the first valid one, a palette image's after its PLTE;
+// of the size its colour type needs (2 bytes grey, 6 RGB, 1 to the palette's entries); else ignored.
+void takeTransparency(const unsigned char* data, std::uint32_t length, ChunkOrder& order, Chunks& out) {
+    const Header& h = out.header;
+    if (order.sawImageData || order.sawTransparency || (h.colour == 3 && !order.sawPalette)) return;
+    const bool fits = h.colour == 0   ? length == 2
+                      : h.colour == 2 ? length == 6
+                      : h.colour == 3 ? length >= 1 && length <= out.palette.size() / 3
+                                      : false; // grey + alpha, RGBA: they have alpha already
+    if (!fits) return;
+    order.sawTransparency = true;
+    out.transparency.assign(data, data + length);
+}
+
 bool readChunks(const unsigned char* bytes, std::size_t size, Chunks& out, std::string& error) {
     std::size_t at = 8;
     bool sawHeader = false, sawEnd = false;
+    ChunkOrder order;
     while (!sawEnd) {
         if (size - at < 12) return error = "truncated: the file ends inside a chunk (no IEND)", false;
         const std::uint32_t length = be32(bytes + at);
@@ -75,11 +117,11 @@ bool readChunks(const unsigned char* bytes, std::size_t size, Chunks& out, std::
                 return error = "IHDR gives an invalid colour type, depth or method", false;
             sawHeader = true;
         } else if (name == "PLTE") {
-            if (length % 3 != 0 || length == 0 || length > 768) return error = "malformed PLTE chunk", false;
-            out.palette.assign(data, data + length);
+            if (!takePalette(data, length, order, out, error)) return false;
         } else if (name == "tRNS") {
-            out.transparency.assign(data, data + length);
+            takeTransparency(data, length, order, out);
         } else if (name == "IDAT") {
+            order.sawImageData = true;
             out.idat.insert(out.idat.end(), data, data + length);
         } else if (name == "IEND") {
             sawEnd = true;
@@ -87,12 +129,8 @@ bool readChunks(const unsigned char* bytes, std::size_t size, Chunks& out, std::
             return error = "unknown critical chunk " + name, false;
         }
     }
-    if (out.header.colour == 3 && out.palette.empty()) return error = "palette image without a PLTE chunk", false;
-    // A tRNS of the wrong size for its colour type is ignored, as libpng ignores it (with a warning).
-    const std::size_t keySize = out.header.colour == 0 ? 2 : out.header.colour == 2 ? 6 : 0;
-    const bool keyFits = keySize ? out.transparency.size() == keySize
-                                 : out.header.colour == 3 && out.transparency.size() <= out.palette.size() / 3;
-    if (!keyFits) out.transparency.clear();
+    if (out.header.colour == 3 && out.palette.empty())
+        return error = "palette image without a PLTE chunk before its image data", false;
     if (out.idat.empty()) return error = "no image data (IDAT)", false;
     return true;
 }
@@ -139,7 +177,8 @@ struct Expander {
             const int perByte = 8 / h.depth, mask = (1 << h.depth) - 1;
             const int scale = h.colour == 0 ? 255 / mask : 1;
             const std::size_t entries = chunks.palette.size() / 3;
-            const int key = h.colour == 0 && trns.size() >= 2 ? int(be32(trns.data()) >> 16) : -1;
+            // The grey key is two bytes (be32 here read two past the end of a 2-byte tRNS).
+            const int key = h.colour == 0 && trns.size() >= 2 ? int(trns[0]) << 8 | int(trns[1]) : -1;
             for (std::uint32_t x = 0; x < width; ++x) {
                 const int shift = 8 - h.depth * int(x % std::uint32_t(perByte) + 1);
                 const int v = (in[x / std::uint32_t(perByte)] >> shift) & mask;

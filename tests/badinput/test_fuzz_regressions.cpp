@@ -43,7 +43,9 @@ TEST(FuzzTargets, ReadValidFilesAndRefuseBrokenOnes) {
     EXPECT_EQ(run(compareTarget, pair(rgb8, jpeg)), ""); // both 48x32
     EXPECT_EQ(run(compareTarget, pair(rgb8, test::readBytes(data / "grey_alpha.png"))),
               "both images need RGB channels");
-    EXPECT_EQ(run(gltfTarget, test::readBytes(test::sharedAsset("mikktspace_reference/fan_apex_mikktspace.glb"))), "");
+    const std::string model = test::readBytes(test::sharedAsset("mikktspace_reference/fan_apex_mikktspace.glb"));
+    EXPECT_EQ(run(gltfTarget, model), "");
+    EXPECT_EQ(run(tangentsTarget, model), "");
     EXPECT_NE(run(gltfTarget, "{\"asset\": {\"version\": \"1.0\"}}").find("only glTF 2.x"), std::string::npos);
 }
 

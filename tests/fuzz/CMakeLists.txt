@@ -8,7 +8,7 @@ target_include_directories(wrinkle_fuzz_targets PUBLIC ${CMAKE_SOURCE_DIR}/tests
 target_link_libraries(wrinkle_fuzz_targets PUBLIC wrinkle_io wrinkle_compare wrinkle_core)
 
 add_custom_target(wrinkle_fuzzers)
-foreach(target gltf png jpeg heightmap compare)
+foreach(target gltf tangents png jpeg heightmap compare)
   set(function ${target}Target)
   if(target STREQUAL "heightmap")
     set(function heightMapTarget)

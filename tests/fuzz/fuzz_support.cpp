@@ -72,6 +72,7 @@ void broken(const std::string& what) {
 
 const std::vector<NamedTarget>& allTargets() {
     static const std::vector<NamedTarget> targets = {{"gltf", gltfTarget},
+                                                     {"tangents", tangentsTarget},
                                                      {"png", pngTarget},
                                                      {"jpeg", jpegTarget},
                                                      {"heightmap", heightMapTarget},

@@ -1,4 +1,5 @@
-// libFuzzer targets for every parser a hostile file reaches (issue 13, "Fuzzing"): glTF (JSON and GLB), PNG and
+// libFuzzer targets for every parser a hostile file reaches (issue 13, "Fuzzing"): glTF (JSON and GLB, read and
+// rewritten by `wrinkle tangents`), PNG and
 // JPEG decoding, the height map path of `wrinkle height2normal` and the two inputs of `wrinkle compare`. Each
 // target writes the bytes where a file would be and runs wrinkle's real reader on them, then checks what the
 // reader promises of what it returns (sizes that match the buffers, indices that name vertices, two PNG decoders
@@ -31,6 +32,8 @@ inline io::ImageLimits fuzzImageLimits() {
 using Target = std::string (*)(const std::uint8_t* data, std::size_t size);
 
 std::string gltfTarget(const std::uint8_t* data, std::size_t size);
+// `wrinkle tangents`: the model rewritten with MikkTSpace tangents (io::writeGltfWithTangents), which must load.
+std::string tangentsTarget(const std::uint8_t* data, std::size_t size);
 std::string pngTarget(const std::uint8_t* data, std::size_t size);
 std::string jpegTarget(const std::uint8_t* data, std::size_t size);
 std::string heightMapTarget(const std::uint8_t* data, std::size_t size);

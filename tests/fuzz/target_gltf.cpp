@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "io/gltf_loader.h"
+#include "io/gltf_writer.h"
 #include "io/image_io.h"
 
 namespace wrinkle::fuzz {
@@ -94,6 +95,29 @@ std::string gltfTarget(const std::uint8_t* data, std::size_t size) {
         checkScene(io::loadGltf(path, options), "with every tangent rebuilt and smooth normals");
     } catch (const Error& e) {
         return withoutScratch(e.what());
+    }
+    return "";
+}
+
+} // namespace wrinkle::fuzz
+
+namespace wrinkle::fuzz {
+
+std::string tangentsTarget(const std::uint8_t* data, std::size_t size) {
+    writeNeighbours();
+    const bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
+    const std::filesystem::path path = writeScratch(binary ? "model.glb" : "model.gltf", data, size);
+    const std::filesystem::path output = scratchFolder() / "rewritten.glb";
+    try {
+        io::writeGltfWithTangents(path, output);
+    } catch (const Error& e) {
+        return withoutScratch(e.what());
+    }
+    // What `wrinkle tangents` wrote must load, with the frames it wrote (supplied, not rebuilt).
+    try {
+        checkScene(io::loadGltf(output), "after wrinkle tangents rewrote it");
+    } catch (const Error& e) {
+        broken("the file wrinkle tangents wrote does not load: " + withoutScratch(e.what()));
     }
     return "";
 }
