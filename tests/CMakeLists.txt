@@ -59,6 +59,7 @@ if(WRINKLE_BUILD_BENCHMARKS)
   foreach(src ${bench_sources})
     get_filename_component(stem ${src} NAME_WE)
     add_executable(${stem} ${src})
+    target_include_directories(${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}) # support/ builders
     target_link_libraries(${stem} PRIVATE wrinkle_normalmap wrinkle_compare wrinkle_io wrinkle_core
                                           benchmark::benchmark benchmark::benchmark_main)
   endforeach()

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/orbit_camera.h"
 #include "io/gltf_loader.h"
+#include "io/gltf_pose.h"
 
 namespace wrinkle::app {
 
@@ -25,7 +26,7 @@ namespace {
 render::SceneObject objectFor(const io::GltfScene& gltf, const io::GltfDraw& draw, const Material& blinnPhong) {
     const io::GltfPrimitive& primitive = gltf.primitives[std::size_t(draw.primitive)];
     render::SceneObject object;
-    object.mesh = draw.mirrored ? primitive.mirrorMesh : primitive.mesh;
+    object.mesh = io::drawnMesh(gltf, draw);
     object.model = draw.model;
     object.material = blinnPhong; // keeps the Blinn-Phong weights, which glTF has no field for
     if (primitive.material < 0) return object; // §3.9.6 default material: white, metallic 1, roughness 1
@@ -69,6 +70,28 @@ Camera sceneCamera(const Args& args, const io::GltfScene& gltf, float aspect, gl
     return camera;
 }
 
+// The file's clips, posing the scene's objects from the loaded file (no reading again: gltf_pose.h).
+std::shared_ptr<const render::SceneAnimations> animationsOf(io::GltfScene gltf, bool deformTangents) {
+    auto animations = std::make_shared<render::SceneAnimations>();
+    for (const Animation& a : gltf.rig->animations) {
+        animations->names.push_back(a.name);
+        animations->durations.push_back(a.duration());
+    }
+    animations->current = gltf.animation;
+    animations->time = gltf.time;
+    auto file = std::make_shared<io::GltfScene>(std::move(gltf));
+    animations->pose = [file, deformTangents](render::Scene& scene, int index, float time) {
+        io::poseGltfScene(*file, index, time, deformTangents);
+        for (render::SceneObject& object : scene.objects) {
+            if (object.sourceDraw < 0) continue;
+            const io::GltfDraw& draw = file->draws[std::size_t(object.sourceDraw)];
+            object.mesh = io::drawnMesh(*file, draw);
+            object.model = draw.model;
+        }
+    };
+    return animations;
+}
+
 } // namespace
 
 render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path, const SceneReads& reads,
@@ -83,6 +106,9 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
     options.missingNormals = args.getChoice("missing-normals", "flat", {"flat", "smooth"}) == "smooth"
                                  ? io::MissingNormals::Smooth
                                  : io::MissingNormals::Flat;
+    options.animation = args.get("animation", "");
+    if (args.has("time")) options.time = args.getFloat("time", 0.0f);
+    options.deformTangents = !args.flag("unskinned-tangents");
     io::GltfScene gltf = io::loadGltf(path, options);
     for (const std::string& warning : gltf.warnings)
         std::fprintf(stderr, "wrinkle: %s: warning: %s\n", path.string().c_str(), warning.c_str());
@@ -96,8 +122,10 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
 
     Material blinnPhong = materialFlags(args);
     render::MaterialMaps overrides = textureFileFlags(args);
-    for (const io::GltfDraw& draw : gltf.draws) {
+    for (std::size_t d = 0; d < gltf.draws.size(); ++d) {
+        const io::GltfDraw& draw = gltf.draws[d];
         render::SceneObject object = objectFor(gltf, draw, blinnPhong);
+        object.sourceDraw = int(d);
         const io::GltfPrimitive& p = gltf.primitives[std::size_t(draw.primitive)];
         if (reads.textures && !object.mesh->hasUvs)
             throw Error(path.string() + ": mesh " + std::to_string(p.meshIndex) + " primitive " +
@@ -110,6 +138,7 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
         object.maps.heightStrength = overrides.heightStrength;
         scene.objects.push_back(std::move(object));
     }
+    if (!gltf.rig->animations.empty()) scene.animations = animationsOf(std::move(gltf), !args.flag("unskinned-tangents"));
     return scene;
 }
 

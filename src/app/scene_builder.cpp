@@ -24,12 +24,12 @@ const std::vector<std::string>& sceneOptionNames() {
         "eye",       "target",       "fov",       "base-color",  "metallic",     "roughness",
         "specular",  "shininess",    "texture",   "texture-size", "albedo",      "height",
         "normal",    "normal-scale", "height-strength", "normal-convention", "camera", "missing-normals",
-        "tangents"};
+        "tangents",  "animation",    "time"};
     return names;
 }
 
 const std::vector<std::string>& sceneSwitchNames() {
-    static const std::vector<std::string> names = {"regenerate-tangents"};
+    static const std::vector<std::string> names = {"regenerate-tangents", "unskinned-tangents"};
     return names;
 }
 
@@ -44,6 +44,12 @@ glTF files:
                          (one angle-weighted sum per vertex and handedness, the procedural scenes' builder)
   --missing-normals M    flat (default, as glTF 2.0 3.7.2.1 requires) or smooth, for meshes without NORMAL
   --camera N             look through the file's camera N (default: frame the scene's bounds)
+  --animation N|NAME     pose the file at its animation N (an index or a name; default: the rest pose,
+                         skins posed by their joints' rest transforms)
+  --time SECONDS         the time of the pose (default 0; without --animation: the first animation);
+                         before the first keyframe and after the last the end values hold (glTF 3.11)
+  --unskinned-tangents   wrong-way demonstration: skinned tangents stay in the bind pose while normals
+                         move (the classic bug: a bent normal-mapped surface lit from the wrong side)
                          the file's materials are used; --albedo/--normal/--height replace their maps
 camera and light (world space):
   --eye X,Y,Z            camera position (default 0,0.8,3.2; for glTF: framing the bounds)

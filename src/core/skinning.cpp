@@ -22,13 +22,15 @@ glm::vec3 unitOr(glm::vec3 v, glm::vec3 fallback) {
 }
 } // namespace
 
-Mesh skinMesh(const Mesh& bind, const SkinInfluences& influences, const std::vector<glm::mat4>& jointMatrices) {
+Mesh skinMesh(const Mesh& bind, const SkinInfluences& influences, const std::vector<glm::mat4>& jointMatrices,
+              std::size_t* mirroredVertices) {
     const std::size_t count = bind.vertices.size();
     if (influences.joints.size() != count || influences.weights.size() != count)
         throw Error("skin: " + std::to_string(influences.joints.size()) + " joint sets and " +
                     std::to_string(influences.weights.size()) + " weight sets for " + std::to_string(count) +
                     " vertices");
     Mesh posed = bind;
+    std::size_t mirrored = 0;
     for (std::size_t v = 0; v < count; ++v) {
         glm::mat4 m(0.0f);
         float total = 0.0f;
@@ -46,6 +48,7 @@ Mesh skinMesh(const Mesh& bind, const SkinInfluences& influences, const std::vec
         m /= total;
         const glm::mat3 linear(m);
         const float determinant = glm::determinant(linear);
+        if (determinant < 0.0f) ++mirrored;
         Vertex& out = posed.vertices[v];
         const Vertex& in = bind.vertices[v];
         out.position = glm::vec3(m * glm::vec4(in.position, 1.0f));
@@ -54,6 +57,7 @@ Mesh skinMesh(const Mesh& bind, const SkinInfluences& influences, const std::vec
         glm::vec3 t = orthonormalised(linear * glm::vec3(in.tangent), out.normal);
         out.tangent = glm::vec4(t, determinant < 0.0f ? -in.tangent.w : in.tangent.w);
     }
+    if (mirroredVertices) *mirroredVertices = mirrored;
     return posed;
 }
 

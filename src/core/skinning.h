@@ -27,8 +27,10 @@ struct SkinInfluences {
 // `bind` posed by `jointMatrices` (world matrix of each joint x its inverse bind matrix, in the mesh's own
 // model space: the caller multiplies by the inverse of the skinned node's world matrix, §3.7.3.3). Throws Error
 // when the sizes disagree or a joint index is out of range. Weights are normalised per vertex (the spec asks
-// files to sum to 1; a small drift is not the file's shape).
-Mesh skinMesh(const Mesh& bind, const SkinInfluences& influences, const std::vector<glm::mat4>& jointMatrices);
+// files to sum to 1; a small drift is not the file's shape). `mirroredVertices`, when given, counts the
+// vertices whose blended matrix mirrors (det < 0): a mostly mirrored skin must reverse its winding.
+Mesh skinMesh(const Mesh& bind, const SkinInfluences& influences, const std::vector<glm::mat4>& jointMatrices,
+              std::size_t* mirroredVertices = nullptr);
 
 // One morph target: displacements per vertex (empty: the attribute is not morphed).
 struct MorphTarget {

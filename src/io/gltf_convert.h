@@ -21,6 +21,21 @@ int materialUvSet(const tinygltf::Model& model, int material, std::vector<std::s
 GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& model, int mesh, int primitive,
                                int uvSet, const GltfLoadOptions& options, std::vector<std::string>& warnings);
 
+// Whether a primitive has skin attributes or morph targets (its converted vertices are then traced to
+// the file's, for readDeformation).
+bool isDeformable(const tinygltf::Primitive& primitive);
+
+// The skin influences and morph targets of a primitive, per converted vertex: `sourceVertex[v]` is the file's
+// vertex that converted vertex v came from; `vertexCount` the file's count (gltf_deform.cpp).
+std::shared_ptr<const GltfDeformation> readDeformation(const Source& source, const tinygltf::Model& model,
+                                                       const tinygltf::Primitive& primitive,
+                                                       const std::vector<std::uint32_t>& sourceVertex,
+                                                       std::size_t vertexCount, const std::string& what);
+
+// Nodes (rest poses, parents), skins and animations, checked (gltf_rig.cpp).
+std::shared_ptr<const GltfRig> readRig(const Source& source, const tinygltf::Model& model,
+                                       std::vector<std::string>& warnings);
+
 // The same triangles with the opposite winding: what a node with det(M) < 0 draws (glTF §3.7.3 says a
 // mirroring transform reverses the winding, which back-face culling must see).
 Mesh reversedWinding(const Mesh& mesh);

@@ -20,6 +20,11 @@ namespace fs = std::filesystem;
 
 void Source::fail(const std::string& reason) const { throw Error(path.string() + ": " + reason); }
 
+std::string Source::reasonOf(const std::exception& failure) const {
+    std::string text = failure.what(), prefix = path.string() + ": ";
+    return text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text;
+}
+
 namespace {
 
 std::string oneLine(std::string text) {

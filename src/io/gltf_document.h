@@ -25,6 +25,8 @@ struct Source {
     std::map<int, std::string> unavailableBuffers;
 
     [[noreturn]] void fail(const std::string& reason) const;
+    // A fail() message without its "<path>: ", for a warning (warnings are printed after the file's name).
+    std::string reasonOf(const std::exception& failure) const;
 };
 
 // Reads the file (either container, told apart by its first bytes), with our file-system callbacks (size

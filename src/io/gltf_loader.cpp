@@ -14,6 +14,7 @@
 #include "core/timings.h"
 #include "core/spaces.h"
 #include "io/gltf_convert.h"
+#include "io/gltf_pose.h"
 
 namespace wrinkle::io {
 
@@ -94,29 +95,30 @@ class SceneWalker {
         if (++visits_ > (1u << 20)) source_.fail("the node tree visits more than 2^20 nodes");
         const tinygltf::Node& n = model_.nodes[std::size_t(node)];
         glm::mat4 world = parent * localTransform(source_, n, what, scene_.warnings);
-        if (n.mesh >= 0) drawMesh(n.mesh, world, what);
+        if (n.mesh >= 0) drawMesh(n.mesh, world, what, node, n.skin >= 0);
         else if (n.mesh < -1) source_.fail(what + ": mesh " + std::to_string(n.mesh) + " does not exist");
         if (n.camera >= 0) {
             if (std::size_t(n.camera) >= model_.cameras.size())
                 source_.fail(what + ": camera " + std::to_string(n.camera) + " does not exist");
             scene_.cameras.push_back(placeCamera(source_, model_.cameras[std::size_t(n.camera)], world,
                                                  "camera " + std::to_string(n.camera)));
+            scene_.cameras.back().node = node;
         }
-        if (n.skin >= 0) skinned_ = true;
         onPath_[std::size_t(node)] = true;
         for (int child : n.children) walk(child, world, depth + 1);
         onPath_[std::size_t(node)] = false;
     }
 
-    void drawMesh(int mesh, const glm::mat4& world, const std::string& what) {
+    // `skinned`: the node's transform does not place the mesh (§3.7.3.3); its joints do, in world space.
+    void drawMesh(int mesh, const glm::mat4& world, const std::string& what, int node = -1, bool skinned = false) {
         if (std::size_t(mesh) >= model_.meshes.size())
             source_.fail(what + ": mesh " + std::to_string(mesh) + " does not exist");
         const float det = glm::determinant(glm::mat3(world));
-        if (!(std::abs(det) > 1e-30f)) {
+        if (!skinned && !(std::abs(det) > 1e-30f)) {
             scene_.warnings.push_back(what + ": its transform is singular (a zero scale); not drawn");
             return;
         }
-        if (!isRigidWithUniformScale(world, 1e-3f) && warnedNonUniform_.insert(what).second)
+        if (!skinned && !isRigidWithUniformScale(world, 1e-3f) && warnedNonUniform_.insert(what).second)
             scene_.warnings.push_back(what + ": non-uniform scale or shear; model-space lighting is approximate");
         const auto& primitives = model_.meshes[std::size_t(mesh)].primitives;
         for (std::size_t p = 0; p < primitives.size(); ++p) {
@@ -130,11 +132,9 @@ class SceneWalker {
             }
             if (scene_.draws.size() >= options_.limits.maxDraws)
                 source_.fail("more than " + std::to_string(options_.limits.maxDraws) + " primitives to draw");
-            scene_.draws.push_back({primitiveIndex(mesh, int(p)), world, det < 0.0f});
+            scene_.draws.push_back({primitiveIndex(mesh, int(p)), world, det < 0.0f, node});
         }
     }
-
-    bool skinned() const { return skinned_; }
 
   private:
     int primitiveIndex(int mesh, int primitive) {
@@ -145,7 +145,6 @@ class SceneWalker {
         if (p.material < -1 || (p.material >= 0 && std::size_t(p.material) >= model_.materials.size()))
             source_.fail("mesh " + std::to_string(mesh) + " primitive " + std::to_string(primitive) +
                          ": material " + std::to_string(p.material) + " does not exist");
-        if (!p.targets.empty()) skinned_ = true;
         int uvSet = gltf::materialUvSet(model_, p.material, scene_.warnings);
         GltfPrimitive converted =
             gltf::convertPrimitive(source_, model_, mesh, primitive, uvSet, options_, scene_.warnings);
@@ -169,7 +168,6 @@ class SceneWalker {
     std::set<std::string> warnedNonUniform_;
     std::set<std::pair<int, int>> skippedNoPosition_;
     std::size_t visits_ = 0, vertices_ = 0, indices_ = 0;
-    bool skinned_ = false;
 };
 
 // §3.7.3: "nodes MUST form disjoint strict trees". A loop is refused wherever it is, also among nodes no
@@ -222,17 +220,12 @@ void walkScene(const Source& source, const tinygltf::Model& model, SceneWalker& 
     }
 }
 
-void computeBounds(GltfScene& scene) {
-    glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (const GltfDraw& draw : scene.draws)
-        for (const Vertex& v : scene.primitives[std::size_t(draw.primitive)].mesh->vertices) {
-            glm::vec3 p = transformPoint(draw.model, v.position);
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
-        }
-    if (scene.draws.empty()) return;
-    scene.boundsMin = lo;
-    scene.boundsMax = hi;
+// --animation / --time: the animation to pose (-1: the rest pose).
+int chosenAnimation(const GltfScene& scene, const GltfLoadOptions& options) {
+    if (!options.animation.empty()) return findAnimation(scene, options.animation);
+    if (options.time && !scene.rig->animations.empty()) return findAnimation(scene, "0");
+    if (options.time) throw Error(scene.path.string() + ": --time needs an animation, and the file has none");
+    return -1;
 }
 
 } // namespace
@@ -254,8 +247,7 @@ GltfScene gltf::sceneFromDocument(const Source& source, const tinygltf::Model& m
     SceneWalker walker(source, model, options, scene);
     refuseLoops(source, model);
     walkScene(source, model, walker);
-    if (walker.skinned()) scene.warnings.push_back("skins and morph targets are ignored: drawn in the rest pose");
-    if (!model.animations.empty()) scene.warnings.push_back("animations are ignored");
+    scene.rig = gltf::readRig(source, model, scene.warnings);
 
     std::vector<bool> drawn(model.materials.size(), false);
     for (const GltfPrimitive& p : scene.primitives)
@@ -263,11 +255,7 @@ GltfScene gltf::sceneFromDocument(const Source& source, const tinygltf::Model& m
     gltf::ImageCache images(source, model);
     scene.materials = gltf::convertMaterials(source, model, drawn, options, images, scene.warnings);
 
-    for (GltfDraw& draw : scene.draws) {
-        GltfPrimitive& p = scene.primitives[std::size_t(draw.primitive)];
-        if (draw.mirrored && !p.mirrorMesh) p.mirrorMesh = std::make_shared<const Mesh>(gltf::reversedWinding(*p.mesh));
-    }
-    computeBounds(scene);
+    poseGltfScene(scene, chosenAnimation(scene, options), options.time.value_or(0.0f), options.deformTangents);
     return scene;
 }
 

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "core/image.h"
 #include "core/mesh.h"
 #include "core/tangent_frames.h"
+#include "io/gltf_rig.h"
 #include "io/image_io.h"
 
 namespace wrinkle::io {
@@ -49,6 +51,13 @@ struct GltfLoadOptions {
     // metallicRoughnessTexture (averaged into GltfMaterial's factors) when nothing shades with Cook-Torrance.
     bool decodeNormalTextures = true;
     bool decodeMetallicRoughness = true;
+    // The pose drawn (§3.11): an animation by index or name ("": none, unless `time` is set: then the first)
+    // sampled at `time` seconds; without one, the rest pose (skins posed by their joints' rest transforms).
+    std::string animation;
+    std::optional<float> time;
+    // false: skinned tangents stay in the bind pose (the classic bug, kept as a wrong-way variant for tests
+    // and demonstrations: a bent normal-mapped surface is then lit from the wrong side).
+    bool deformTangents = true;
     GltfLimits limits;
 };
 
@@ -64,6 +73,7 @@ struct GltfPrimitive {
     TangentSource tangents = TangentSource::None;
     std::size_t splitVertices = 0;           // vertices the tangent builder appended (several frames); 0 if supplied
     int uvSet = 0;                           // which TEXCOORD_n became Vertex::uv
+    std::shared_ptr<const GltfDeformation> deformation; // skin and morph targets; null: a rigid primitive
 };
 
 struct GltfTexture {
@@ -95,12 +105,18 @@ struct GltfCamera {
     float farZ = 0.0f; // 0: infinite in the file
     bool orthographic = false;
     std::string problem; // non-empty: why this camera cannot be used (orthographic, bad parameters, ...)
+    int node = -1;       // the node that places it (an animated node moves it)
 };
 
 struct GltfDraw {
     int primitive = 0;     // index into GltfScene::primitives
     glm::mat4 model{1.0f}; // model -> world, the product of the node path
     bool mirrored = false; // det(model) < 0: draw GltfPrimitive::mirrorMesh
+    int node = -1;         // the node that places it (-1: a file without nodes)
+    // Set when the primitive is skinned or morphed: the posed mesh to draw instead (winding already reversed
+    // when mirrored). A skinned mesh is posed in world space and drawn with model = identity (§3.7.3.3: the
+    // skinned node's own transform is ignored), so its lighting is exact under any joint transform.
+    std::shared_ptr<const Mesh> posed;
 };
 
 struct GltfScene {
@@ -111,7 +127,13 @@ struct GltfScene {
     std::vector<GltfCamera> cameras; // camera nodes of the scene, in node-tree order
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; // world space, over all draws (zero when there are none)
     std::vector<std::string> warnings;          // one line each, without the file name
+    std::shared_ptr<const GltfRig> rig;         // nodes, skins and animations, for posing again
+    int animation = -1;                         // the pose drawn: animation index (-1: rest) and time
+    float time = 0.0f;
 };
+
+// The mesh a draw draws: the posed one, else the primitive's (mirrored when the node mirrors).
+const std::shared_ptr<const Mesh>& drawnMesh(const GltfScene& scene, const GltfDraw& draw);
 
 // Throws wrinkle::Error("<path>: <reason>") on any file it cannot draw.
 GltfScene loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options = {});

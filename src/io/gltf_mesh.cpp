@@ -7,6 +7,7 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "core/error.h"
 #include "core/mikktspace.h"
 #include "core/tangent_frames.h"
 #include "io/gltf_convert.h"
@@ -243,8 +244,19 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
         if (mesh->hasUvs) v.uv = glm::vec2(uv.values[2 * i], uv.values[2 * i + 1]);
     }
 
+    // Which file vertex each converted vertex is, for skins and morph targets (unwelding and splitting
+    // below keep triangle and corner order, so a corner's new vertex comes from its old one).
+    std::vector<std::uint32_t> sourceVertex;
+    const bool deformable = isDeformable(primitive);
+    if (deformable) {
+        sourceVertex.resize(vertexCount);
+        for (std::size_t i = 0; i < vertexCount; ++i) sourceVertex[i] = std::uint32_t(i);
+    }
     if (normal.accessor < 0) {
-        if (options.missingNormals == MissingNormals::Flat) makeFlatNormals(*mesh);
+        if (options.missingNormals == MissingNormals::Flat) {
+            if (deformable) sourceVertex = mesh->indices; // vertex i is corner i
+            makeFlatNormals(*mesh);
+        }
         else {
             std::vector<glm::vec3> normals = smoothNormals(*mesh);
             for (std::size_t i = 0; i < vertexCount; ++i) mesh->vertices[i].normal = normals[i];
@@ -279,8 +291,22 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
         mesh->hasTangents = true;
         out.tangents = TangentSource::Supplied;
     } else {
+        const std::vector<std::uint32_t> before = deformable ? mesh->indices : std::vector<std::uint32_t>{};
+        const std::size_t unsplit = mesh->vertices.size();
         out.splitVertices = buildFrames(*mesh, options.tangentRule);
         out.tangents = mesh->hasUvs ? TangentSource::Generated : TangentSource::None;
+        if (deformable) {
+            sourceVertex.resize(mesh->vertices.size());
+            for (std::size_t c = 0; c < before.size(); ++c)
+                if (mesh->indices[c] >= unsplit) sourceVertex[mesh->indices[c]] = sourceVertex[before[c]];
+        }
+    }
+    if (deformable) {
+        try {
+            out.deformation = readDeformation(source, model, primitive, sourceVertex, vertexCount, what);
+        } catch (const Error& e) { // the shape is still drawable: undeformed
+            warnings.push_back(source.reasonOf(e) + "; drawn undeformed");
+        }
     }
     out.mesh = std::move(mesh);
     return out;

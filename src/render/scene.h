@@ -2,7 +2,9 @@
 // Slide "Space Transforms": lights and camera in world space, vertices and normals in model space.
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -42,6 +44,19 @@ struct SceneObject {
     bool alphaMask = false; // glTF alphaMode MASK
     float alphaCutoff = 0.5f;
     float alphaFactor = 1.0f; // multiplies the base colour texture's alpha (glTF baseColorFactor.a)
+    int sourceDraw = -1;      // the file's draw it came from (an animated scene re-poses it), -1: none
+};
+
+struct Scene;
+
+// An animated scene's clips and how to pose it (the glTF layer fills it in; the renderer never calls it):
+// `pose` sets the objects' meshes and model matrices at `time` seconds of animation `index`.
+struct SceneAnimations {
+    std::vector<std::string> names;
+    std::vector<float> durations; // seconds, the last keyframe of each
+    std::function<void(Scene& scene, int index, float time)> pose;
+    int current = -1;  // the clip the scene was built at (-1: the rest pose)
+    float time = 0.0f;
 };
 
 struct Scene {
@@ -50,6 +65,7 @@ struct Scene {
     glm::vec3 ambient{0.03f}; // linear ambient radiance
     glm::vec3 flatColor{0.8f, 0.8f, 0.8f};
     std::vector<SceneObject> objects;
+    std::shared_ptr<const SceneAnimations> animations; // null: a still scene
 };
 
 } // namespace wrinkle::render

@@ -40,7 +40,9 @@ const std::map<std::string, Arity>& verbs() {
     static const std::map<std::string, Arity> table = {
         {"screenshot", {1, 0}}, {"reload", {0, 0}}, {"resize", {2, 2}},       {"mode", {1, 0}},
         {"brdf", {1, 0}},       {"variant", {1, 0}}, {"set", {2, 0}},         {"frames", {1, 1}},
-        {"quit", {0, 0}},       {"split", {1, 0, 2}}, {"split-at", {1, 0, 0, true}}};
+        {"quit", {0, 0}},       {"split", {1, 0, 2}}, {"split-at", {1, 0, 0, true}},
+        {"animation", {1, 0}},  {"time", {1, 0}},   {"play", {0, 0}},         {"pause", {0, 0}},
+        {"speed", {1, 0}}};
     return table;
 }
 
@@ -101,6 +103,8 @@ const char* controlFileHelp() {
                            bricks, set scene model.glb) | frames N (draw N more, then say done) | quit |
                            split off|MODE|brdf NAME|variant NAME (the right half: the left's settings with
                            that one change; prints the two halves' mean difference) | split-at X (0..1)
+                         animated glTF files: animation N|NAME|off | time SECONDS | play | pause |
+                           speed FACTOR (the first clip plays from the start unless --animation/--time)
 )";
 }
 

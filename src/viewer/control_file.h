@@ -23,7 +23,8 @@ class ControlFile {
 };
 
 struct ControlCommand {
-    std::string verb; // screenshot, reload, resize, mode, brdf, variant, set, frames, quit, split, split-at
+    std::string verb; // screenshot, reload, resize, mode, brdf, variant, set, frames, quit, split, split-at,
+                      // animation, time, play, pause, speed
     std::vector<std::string> args; // checked for count; numbers in `numbers`
     std::vector<int> numbers;      // resize: width, height; frames: count
     double fraction = 0.0;         // split-at: the divider's place, 0..1

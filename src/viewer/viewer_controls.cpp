@@ -67,6 +67,8 @@ const char* viewerKeyMap() {
   F5          reload shaders (they also reload by themselves when a file under the shader folder changes)
   S           split the window: right half another mode (the current one's lecture partner), again: off
   [ ]         move the divider          left drag on the divider  move it
+  Space       play or pause an animated model's clip      N  next clip
+  , .         scrub the clip back / on by 0.1 s          - =  half / double speed
   F1, H       print this key map        Esc, Q  quit
 )";
 }

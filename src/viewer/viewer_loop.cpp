@@ -41,6 +41,8 @@ ViewerLoop::ViewerLoop(ViewerWindow& window, render::RenderSession& session, Vie
     state_.animateLight = options_.animateLight;
     sceneBounds(options_.scene, state_.boundsLo, state_.boundsHi);
     sceneTextured_ = render::findMode(good_.mode).needsUvs;
+    player_.adopt(options_.scene);
+    if (player_.advance(0.0f)) player_.poseInto(options_.scene);
     // The first state must prepare, or there is nothing to draw: its error ends the command (exit 1).
     session_.renderer().prepare(options_.scene, good_, swapchain_->format(), kSamples);
 }
@@ -51,6 +53,7 @@ int ViewerLoop::run() {
         FrameInput input = window_.poll();
         VkExtent2D extent = window_.framebufferSize();
         applyInput(input, state_, options_.scene, float(extent.width) / float(std::max(1u, extent.height)));
+        for (int key : input.keysPressed) player_.onKey(key);
         handleControl();
         reloadShadersIfAsked();
         prepareRequested(); // keys change the request too: what does not prepare is reported and dropped
@@ -59,6 +62,7 @@ int ViewerLoop::run() {
         last = now;
         advanceLight(state_, options_.scene, options_.dt > 0.0f ? options_.dt : elapsed);
         updateSplitDifference(false);
+        poseIfPlaying(options_.dt > 0.0f ? options_.dt : elapsed);
         drawOneFrame(extent, elapsed);
     }
     say("drew " + std::to_string(drawn_) + " frames, " + std::to_string(swapchain_->recreations()) +
@@ -114,6 +118,9 @@ void ViewerLoop::apply(const ControlCommand& command, const std::string& line) {
         state_.split.at = float(command.fraction);
         say("split at " + command.args[0]);
     }
+    if (verb == "animation" || verb == "time" || verb == "play" || verb == "pause" || verb == "speed")
+        if (auto why = player_.command(verb, command.args.empty() ? "" : command.args[0]))
+            say("cannot do '" + line + "': " + *why);
     if (verb == "mode" || verb == "variant" || verb == "brdf") prepareRequested(); // its error before "done"
     say("done " + line);
 }
@@ -177,6 +184,7 @@ bool ViewerLoop::rebuildScene(const std::vector<std::pair<std::string, std::stri
         state_.initialLight = scene.light.position;
     }
     options_.scene = std::move(scene);
+    player_.adopt(options_.scene);
     good_ = state_.settings;
     goodSplit_ = state_.split;
     sceneTextured_ = render::findMode(sceneMode()).needsUvs;
@@ -199,6 +207,18 @@ void ViewerLoop::prepareSides(const render::Scene& scene) {
                                     kSamples);
     } catch (const std::exception& e) {
         throw Error(std::string("the split's right side: ") + e.what());
+    }
+}
+
+void ViewerLoop::poseIfPlaying(float dt) {
+    if (!player_.advance(dt)) return;
+    try {
+        player_.poseInto(options_.scene);
+        prepareSides(options_.scene);              // the new meshes
+        session_.renderer().releaseUnusedMeshes(); // the last pose's (after the frames that read them)
+    } catch (const std::exception& e) {
+        say(std::string("cannot pose the animation: ") + e.what());
+        player_.command("pause", "");
     }
 }
 
@@ -277,6 +297,7 @@ bool ViewerLoop::drawOneFrame(VkExtent2D extent, float elapsed) {
     if (drawn_ % 15 == 0) {
         std::string title = viewerTitle(options_.sceneName, state_, smoothedMs_);
         if (auto d = difference_.value(); d && goodSplit_.on()) title += " (mean difference " + std::to_string(*d) + ")";
+        if (std::string clip = player_.status(); !clip.empty()) title += " | " + clip;
         window_.setTitle(title);
     }
     if (wantShot) finishScreenshot(shot);

@@ -17,6 +17,7 @@
 
 #include "render/render_session.h"
 #include "render/scene.h"
+#include "viewer/animation_player.h"
 #include "viewer/control_file.h"
 #include "viewer/shader_watcher.h"
 #include "viewer/split_difference.h"
@@ -63,6 +64,7 @@ class ViewerLoop {
     // modes, and by `set`. Throws what the rebuild or its prepare throws; false without a scene source.
     bool rebuildScene(const std::vector<std::pair<std::string, std::string>>& flags, bool keepView);
     void reloadShadersIfAsked();
+    void poseIfPlaying(float dt); // an animated scene's next pose, prepared before it is drawn
     bool drawOneFrame(VkExtent2D extent, float elapsed);
     gpu::Swapchain::Passes framePasses();
     void finishScreenshot(const Image8& shot);
@@ -75,6 +77,7 @@ class ViewerLoop {
     ShaderWatcher watcher_;
     std::optional<ControlFile> control_;
     ViewerState state_;                  // what input asked for; settings may not have prepared yet
+    AnimationPlayer player_;             // the scene's clips, when it has any
     render::DrawSettings good_;          // the last settings that prepared
     SplitView goodSplit_;                // the last split that prepared (its right side)
     SplitDifference difference_;

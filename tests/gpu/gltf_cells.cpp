@@ -28,7 +28,7 @@ std::vector<Cell> parts(const io::GltfScene& scene) {
     std::vector<glm::vec3> positions;
     std::vector<std::pair<int, int>> edges;
     for (const io::GltfDraw& draw : scene.draws) {
-        const Mesh& mesh = *scene.primitives[std::size_t(draw.primitive)].mesh;
+        const Mesh& mesh = *io::drawnMesh(scene, draw);
         std::vector<int> id(mesh.vertices.size());
         for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
             glm::vec3 p = transformPoint(draw.model, mesh.vertices[i].position);

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "app/render_request.h"
 #include "gpu/shader_compiler.h"
 
 namespace wrinkle::test {
@@ -24,6 +25,12 @@ void GpuTest::SetUp() { messagesAtStart_ = context().validationMessageCount(); }
 void GpuTest::TearDown() {
     EXPECT_EQ(context().validationMessageCount(), messagesAtStart_)
         << "the validation layer reported messages during this test (printed above)";
+}
+
+Image8 GpuTest::renderFlags(const std::vector<std::string>& argv, int size) {
+    app::Args args(argv, app::renderSwitchNames(), app::renderOptionNames());
+    app::RenderRequest request = app::parseRenderRequest(args);
+    return render(request.scene, request.settings, size, size);
 }
 
 Image8 GpuTest::render(const render::Scene& scene, const render::DrawSettings& settings, int width, int height,

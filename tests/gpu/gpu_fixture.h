@@ -3,6 +3,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -32,6 +34,9 @@ class GpuTest : public ::testing::Test {
 
     Image8 render(const render::Scene& scene, const render::DrawSettings& settings, int width, int height,
                   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+    // The scene and settings `wrinkle render ARGV` would draw, drawn at `size` x `size` (ARGV's --size
+    // should say the same: it sets the camera's aspect).
+    Image8 renderFlags(const std::vector<std::string>& argv, int size);
     ImageF renderLinear(const render::Scene& scene, const render::DrawSettings& settings, int width, int height);
 
     // For a test that provokes validation messages on purpose: they are expected, not a failure.

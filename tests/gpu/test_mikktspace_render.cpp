@@ -9,7 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include "app/render_request.h"
 #include "compare/metrics.h"
 #include "gpu/gpu_fixture.h"
 #include "io/image_io.h"
@@ -28,9 +27,7 @@ class MikkTSpaceRender : public GpuTest {
         std::vector<std::string> argv = {"--scene", sharedAsset("mikktspace_reference/" + file).string(), "--mode",
                                          "normalmap-tangent", "--size", std::to_string(kSize) + "x" + std::to_string(kSize)};
         argv.insert(argv.end(), extra.begin(), extra.end());
-        app::Args args(argv, app::renderSwitchNames(), app::renderOptionNames());
-        app::RenderRequest request = app::parseRenderRequest(args);
-        Image8 image = render(request.scene, request.settings, kSize, kSize);
+        Image8 image = renderFlags(argv, kSize);
         io::writeImage(out_ / (name + ".png"), image);
         return image;
     }

@@ -45,7 +45,8 @@ class GltfBuilder {
     // A tightly packed accessor over its own view: `values` holds count * components numbers of type T.
     template <typename T>
     int add(const std::vector<T>& values, int componentType, const std::string& type, bool normalized = false) {
-        const std::size_t components = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : 4;
+        const std::size_t components = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3
+                                       : type == "MAT4" ? 16 : type == "MAT3" ? 9 : 4; // VEC4, MAT2
         int v = view(values.data(), values.size() * sizeof(T));
         return accessor(v, componentType, values.size() / components, type, 0, normalized);
     }
