@@ -16,7 +16,7 @@ layout(std140, set = 0, binding = 0) uniform TraceUniforms {
     vec4 ambient;               // rgb: the raster modes' ambient; the path tracer's environment radiance
     vec4 background;            // rgb: what an escaping primary ray sees (the clear colour)
     ivec4 image;                // x, y: size in pixels; z: lights; w: triangles
-    ivec4 options;              // x: bounces; y: samples this dispatch; z: samples already accumulated
+    ivec4 options;              // x: bounces; y: samples in the whole sum
     ivec4 sampling;             // x: the seed of every pixel's random sequence
     vec4 lightPosition[WRINKLE_TRACE_MAX_LIGHTS]; // xyz: world space
     vec4 lightRadiance[WRINKLE_TRACE_MAX_LIGHTS]; // rgb: colour x intensity
@@ -24,6 +24,14 @@ layout(std140, set = 0, binding = 0) uniform TraceUniforms {
 };
 #else
 } trace;
+#endif
+
+#ifndef __cplusplus
+// Per dispatch: the samples it adds to the sum (the first is the sum's first when 0).
+layout(push_constant) uniform TraceSamples {
+    int first;
+    int count;
+} samples;
 #endif
 
 #endif

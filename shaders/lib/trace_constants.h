@@ -11,6 +11,8 @@
 #define WRINKLE_TRACE_TEXTURE_SLOTS 8
 // Lights the uniform block holds (the glTF punctual lights and the CLI light together).
 #define WRINKLE_TRACE_MAX_LIGHTS 8
+// Path-tracing samples one dispatch adds (trace_pass.cpp: llvmpipe's loop limit).
+#define WRINKLE_TRACE_SAMPLES_PER_DISPATCH 4
 // The compute shader's workgroup: 8 x 8 pixels.
 #define WRINKLE_TRACE_GROUP 8
 

@@ -24,13 +24,16 @@ const char* renderOptionsHelp() {
     return R"(rendering:
   --mode NAME            flat, vertex, fragment (default), bump, normalmap-object, normalmap-tangent,
                          debug-normal, debug-tangent, debug-bitangent, debug-handedness, debug-uv,
-                         debug-normalmap-texel, debug-height, raytrace (Whitted: shadows, mirror bounces)
+                         debug-normalmap-texel, debug-height, raytrace (Whitted: shadows, mirror bounces),
+                         pathtrace (Monte Carlo global illumination)
   --brdf NAME            blinn-phong (default), cook-torrance
   --variant NAME         a wrong way the lecture warns about, to measure it: none (default),
                          normalize-per-vertex, no-fragment-normalize (fragment, bump, normalmap-*),
                          srgb-normalmap (normalmap-*), flip-green, ignore-handedness (bump, normalmap-*),
-                         no-shadows, ignore-normalmap (raytrace)
+                         no-shadows, ignore-normalmap (raytrace), ambient-twice, frozen-sequence (pathtrace)
   --bounces N            raytrace: mirror bounces after the primary hit, 0-16 (default 2)
+  --samples N            pathtrace: paths per pixel (default 16); the same N gives the same bytes
+  --seed N               pathtrace: another seed, another random sequence per pixel (default 0)
   --all-modes            render every mode x BRDF into one labelled contact sheet
   --size WxH             image size, or each cell's size with --all-modes (default 512x512; sheet 256x256)
   --msaa N               1 (default) or 4 samples per pixel

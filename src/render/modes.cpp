@@ -36,6 +36,10 @@ const std::vector<ModeInfo>& modes() {
                           true, true, true};
         raytrace.traced = true;
         t.push_back(raytrace);
+        ModeInfo pathtrace{"pathtrace", "pathtrace", "Illumination models (global): path tracing (Kajiya 1986)", {},
+                           true, true, true};
+        pathtrace.traced = pathtrace.progressive = true;
+        t.push_back(pathtrace);
         for (ModeInfo& m : t) // the shaders that call sampleTangentNormal or read normalMap (shaders/*.frag)
             m.samplesNormalMap = m.name == "normalmap-object" || m.name == "normalmap-tangent" ||
                                  m.name == "debug-normalmap-texel" || m.traced;
@@ -53,6 +57,7 @@ const std::vector<VariantInfo>& variants() {
     const std::vector<std::string> normalMapped = {"normalmap-object", "normalmap-tangent", "debug-normalmap-texel"};
     const std::vector<std::string> framed = {"bump", "normalmap-object", "normalmap-tangent"};
     const std::vector<std::string> traced = {"raytrace"};
+    const std::vector<std::string> pathTraced = {"pathtrace"};
     static const std::vector<VariantInfo> table = {
         {"normalize-per-vertex", "VARIANT_NORMALIZE_PER_VERTEX", perFragment,
          "Vertex - Light / View Position: do NOT normalize!"},
@@ -67,6 +72,11 @@ const std::vector<VariantInfo>& variants() {
         {"no-shadows", "VARIANT_NO_SHADOWS", traced, "a hit sees a light only when nothing lies between them"},
         {"ignore-normalmap", "VARIANT_IGNORE_NORMALMAP", traced,
          "the normal a global model needs is the normal-mapped one (the interpolated N alone: `fragment`)"},
+        {"ambient-twice", "VARIANT_AMBIENT_TWICE", pathTraced,
+         "the raster modes' ambient term stands for the environment's light: a path tracer that traces the "
+         "environment must not add it again (the white furnace turns 2)"},
+        {"frozen-sequence", "VARIANT_FROZEN_SEQUENCE", pathTraced,
+         "every sample needs its own random numbers: one sequence repeated per pixel does not converge"},
     };
     return table;
 }

@@ -87,7 +87,8 @@ TracePass::TracePass(const gpu::Context& context, gpu::ShaderCompiler& compiler,
                   binding(kNormalMaps, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, cs, WRINKLE_TRACE_TEXTURE_SLOTS)});
     resolveLayout_ = gpu::createDescriptorSetLayout(
         context, {binding(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT)});
-    tracePipelineLayout_ = gpu::createPipelineLayout(context, {traceLayout_.get()});
+    tracePipelineLayout_ = gpu::createPipelineLayout(context, {traceLayout_.get()},
+                                                     {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 8}}); // trace_abi.h TraceSamples
     resolvePipelineLayout_ = gpu::createPipelineLayout(context, {resolveLayout_.get()},
                                                        {{VK_SHADER_STAGE_FRAGMENT_BIT, 0, 8}});
     VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
@@ -345,10 +346,7 @@ void TracePass::recordTrace(VkCommandBuffer cmd, const Scene& scene, const DrawS
     std::vector<unsigned char> view = viewSignature(scene, settings, u);
     if (mode.progressive && settings.progressive) {
         if (view != accumulatedView_) accumulated_ = 0, accumulatedView_ = view;
-        int add = accumulated_ < total ? 1 : 0;
-        u.options.y = add;
-        u.options.z = accumulated_;
-        dispatchSamples_ = add;
+        dispatchSamples_ = accumulated_ < total ? 1 : 0;
     } else {
         accumulated_ = 0;
         accumulatedView_.clear();
@@ -356,6 +354,7 @@ void TracePass::recordTrace(VkCommandBuffer cmd, const Scene& scene, const DrawS
     }
     std::memcpy(slots_[frameSlot].uniforms.map(), &u, sizeof u);
     slots_[frameSlot].uniforms.flush();
+    int first = accumulated_;
     accumulated_ += dispatchSamples_;
     resolveScale_ = accumulated_ > 0 ? 1.0f / float(accumulated_) : 0.0f;
     if (dispatchSamples_ == 0) return; // converged: the resolve shows the sum as it is
@@ -367,7 +366,18 @@ void TracePass::recordTrace(VkCommandBuffer cmd, const Scene& scene, const DrawS
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tracePipelineLayout_, 0, 1, &slots_[frameSlot].set, 0,
                             nullptr);
     const uint32_t group = WRINKLE_TRACE_GROUP;
-    vkCmdDispatch(cmd, (extent.width + group - 1) / group, (extent.height + group - 1) / group, 1);
+    // A few samples per dispatch, each dispatch adding to the sum: llvmpipe ends any loop after 65,535
+    // iterations, and a pixel's traversal loops over all its samples would pass that (measured: 256 samples
+    // of a 32x32 view came out darker than 64).
+    for (int chunk = first; chunk < accumulated_; chunk += WRINKLE_TRACE_SAMPLES_PER_DISPATCH) {
+        if (chunk != first)
+            memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        int32_t samples[2] = {chunk, std::min(WRINKLE_TRACE_SAMPLES_PER_DISPATCH, accumulated_ - chunk)};
+        vkCmdPushConstants(cmd, tracePipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof samples, samples);
+        vkCmdDispatch(cmd, (extent.width + group - 1) / group, (extent.height + group - 1) / group, 1);
+    }
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }

@@ -27,12 +27,13 @@ TEST_F(GpuTest, EveryModeBrdfAndVariantCompilesAndBuildsAPipeline) {
             }
         }
     }
-    // Counted by hand from the tables (render/modes.cpp): 14 modes, and variants applying to 4 (normalize-per-
+    // Counted by hand from the tables (render/modes.cpp): 15 modes, and variants applying to 4 (normalize-per-
     // vertex) + 7 (no-fragment-normalize, debug views included) + 3 (srgb-normalmap) + 3 (flip-green) + 3
-    // (ignore-handedness) + 1 (no-shadows: raytrace) + 1 (ignore-normalmap: raytrace) modes: (14 + 22) x 2
-    // BRDFs = 72 combinations, 6 of them traced. A variant dropped from a mode fails.
-    EXPECT_EQ(built, 72);
-    EXPECT_EQ(traced, 6);
+    // (ignore-handedness) + 1 (no-shadows: raytrace) + 1 (ignore-normalmap: raytrace) + 1 (ambient-twice:
+    // pathtrace) + 1 (frozen-sequence: pathtrace) modes: (15 + 24) x 2 BRDFs = 78 combinations, 12 of them
+    // traced. A variant dropped from a mode fails.
+    EXPECT_EQ(built, 78);
+    EXPECT_EQ(traced, 12);
     // Each raster combination is a pipeline of its own (x2: with and without a base-colour texture), none
     // folded into another: the defines reach the key. The traced ones build compute pipelines instead.
     EXPECT_EQ(fresh.pipelineCount(), std::size_t(2 * (built - traced)));
