@@ -198,6 +198,24 @@ void dropOrphanWeights(tinygltf::Model& model) {
         if (noTargets.count(node.mesh)) node.weights.clear();
 }
 
+// tinygltf writes an object without properties as null ("nodes": [null]: an empty node, a grouping node with no
+// name), which no reader takes back, tinygltf included. Such a node, texture or scene gets an empty extras
+// object, which keeps it {} (found by the tangents fuzzer).
+void keepEmptyObjects(tinygltf::Model& model) {
+    const tinygltf::Value empty{tinygltf::Value::Object{}};
+    auto bare = [](const auto& object) {
+        return object.name.empty() && object.extensions.empty() && object.extras.Type() == tinygltf::NULL_TYPE;
+    };
+    for (auto& n : model.nodes)
+        if (bare(n) && n.camera < 0 && n.mesh < 0 && n.skin < 0 && n.children.empty() && n.matrix.empty() &&
+            n.rotation.empty() && n.scale.empty() && n.translation.empty() && n.weights.empty())
+            n.extras = empty;
+    for (auto& t : model.textures)
+        if (bare(t) && t.source < 0 && t.sampler < 0) t.extras = empty;
+    for (auto& scene : model.scenes)
+        if (bare(scene) && scene.nodes.empty()) scene.extras = empty;
+}
+
 void writeAtomically(const Source& out, const tinygltf::Model& model, bool binary) {
     TemporaryFile temporary(out.path);
     {
@@ -235,6 +253,7 @@ TangentRewriteReport writeGltfWithTangents(const fs::path& input, const fs::path
     embedImages(model, appender, report.warnings);
     for (const GltfPrimitive& p : scene.primitives) rewritePrimitive(p, model, appender, report);
     dropOrphanWeights(model);
+    keepEmptyObjects(model);
     model.asset.generator = "wrinkle tangents" + (model.asset.generator.empty() ? "" : " (from " + model.asset.generator + ")");
     writeAtomically(out, model, extension == ".glb");
     return report;

@@ -177,8 +177,10 @@ struct Expander {
             const int perByte = 8 / h.depth, mask = (1 << h.depth) - 1;
             const int scale = h.colour == 0 ? 255 / mask : 1;
             const std::size_t entries = chunks.palette.size() / 3;
-            // The grey key is two bytes (be32 here read two past the end of a 2-byte tRNS).
-            const int key = h.colour == 0 && trns.size() >= 2 ? int(trns[0]) << 8 | int(trns[1]) : -1;
+            // The grey key is two bytes (be32 here read two past the end of a 2-byte tRNS), of which libpng
+            // compares the sample's bits only (png_do_expand: gray & mask), as this does (both found by the
+            // PNG fuzzer against libpng).
+            const int key = h.colour == 0 && trns.size() >= 2 ? (int(trns[0]) << 8 | int(trns[1])) & mask : -1;
             for (std::uint32_t x = 0; x < width; ++x) {
                 const int shift = 8 - h.depth * int(x % std::uint32_t(perByte) + 1);
                 const int v = (in[x / std::uint32_t(perByte)] >> shift) & mask;
@@ -207,8 +209,8 @@ struct Expander {
             bool keyed = true;
             for (int c = 0; c < channels; ++c) {
                 o[c] = i[c];
-                keyed = keyed && std::size_t(2 * c + 1) < trns.size() && trns[std::size_t(2 * c + 1)] == i[c] &&
-                        trns[std::size_t(2 * c)] == 0;
+                // The key's low byte only, as libpng compares 8-bit samples (trans_color & 0xff).
+                keyed = keyed && std::size_t(2 * c + 1) < trns.size() && trns[std::size_t(2 * c + 1)] == i[c];
             }
             o[channels] = keyed ? 0 : 255;
         }

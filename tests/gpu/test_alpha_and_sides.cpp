@@ -1,5 +1,6 @@
 // glTF 2.0 §3.9.4-3.9.5 as the renderer draws them: alphaMode MASK drops the fragments below the cutoff
 // (and only masked materials carry the discard), doubleSided draws back faces lit from their own side.
+#include <cstdio>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -37,7 +38,9 @@ TEST_F(GpuTest, AlphaMaskDropsTheFragmentsBelowTheCutoffAndOnlyThose) {
     scene.objects[0].alphaMask = true;
     scene.objects[0].alphaCutoff = 0.5f;
     long long masked = compare::count(compare::foregroundMask(render(scene, fragment, kSize, kSize)));
-    EXPECT_GT(opaque, kSize * kSize / 2);
+    std::printf("opaque %lld, masked %lld pixels\n", opaque, masked);
+    // The plane's square, measured 82 x 82 = 6724 pixels (was: more than half the image, 4608).
+    EXPECT_NEAR(double(opaque), 6724.0, 135.0);
     EXPECT_NEAR(double(masked) / double(opaque), 0.5, 0.03) << "masked " << masked << " of " << opaque;
     scene.objects[0].alphaCutoff = 0.1f; // twin: below the texture's 0.2 nothing is dropped
     EXPECT_EQ(compare::count(compare::foregroundMask(render(scene, fragment, kSize, kSize))), opaque);
@@ -51,8 +54,12 @@ TEST_F(GpuTest, DoubleSidedDrawsBackFacesAndSingleSidedCullsThem) {
     EXPECT_EQ(compare::count(compare::foregroundMask(render(scene, fragment, kSize, kSize))), 0);
     scene.objects[0].doubleSided = true;
     Image8 back = render(scene, fragment, kSize, kSize);
-    EXPECT_GT(compare::count(compare::foregroundMask(back)), kSize * kSize / 2);
-    // Lit from its own side: the flipped normal faces the light behind the plane, so the centre is bright.
+    std::printf("back %lld pixels, centre red %d\n", compare::count(compare::foregroundMask(back)),
+                int(back.at(kSize / 2, kSize / 2, 0)));
+    // The same square from behind, measured 6724 pixels (was: more than half the image).
+    EXPECT_NEAR(double(compare::count(compare::foregroundMask(back))), 6724.0, 135.0);
+    // Lit from its own side: the flipped normal faces the light behind the plane, so the centre is bright
+    // (measured 255; unflipped, N.L < 0 would leave the ambient term alone, dark).
     EXPECT_GT(int(back.at(kSize / 2, kSize / 2, 0)), 120);
 }
 
