@@ -36,6 +36,11 @@ find_library(FFTW3F_THREADS_LIBRARY fftw3f_threads HINTS ${FFTW3F_LIBRARY_DIRS} 
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+# Dear ImGui for the viewer's on-screen UI (libimgui-dev). Debian ships its platform backends as sources
+# only; the GLFW one is built from there. The Vulkan one is not used: see src/render/overlay_renderer.h.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_file(IMGUI_GLFW_BACKEND imgui_impl_glfw.cpp PATHS /usr/share/doc/libimgui-dev/examples/backends
+          NO_DEFAULT_PATH REQUIRED)
 
 # ---- warnings and sanitizers ------------------------------------------------------------------------
 add_library(wrinkle_options INTERFACE)
@@ -101,7 +106,11 @@ wrinkle_layer(wrinkle_gpu gpu wrinkle_core Vulkan::Vulkan glslang::glslang glsla
               glslang::glslang-default-resource-limits)
 wrinkle_layer(wrinkle_compare compare wrinkle_io)
 wrinkle_layer(wrinkle_render render wrinkle_gpu)
-wrinkle_layer(wrinkle_viewer viewer wrinkle_render wrinkle_io wrinkle_compare glfw)
+# Third-party source, compiled without our warning flags.
+add_library(wrinkle_imgui_glfw STATIC ${IMGUI_GLFW_BACKEND})
+target_include_directories(wrinkle_imgui_glfw SYSTEM PUBLIC ${IMGUI_INCLUDEDIR} ${IMGUI_INCLUDEDIR}/backends)
+target_link_libraries(wrinkle_imgui_glfw PUBLIC PkgConfig::IMGUI glfw)
+wrinkle_layer(wrinkle_viewer viewer wrinkle_render wrinkle_io wrinkle_compare wrinkle_imgui_glfw glfw)
 # Normal-map analysis and integration (inspect, normal2height): core's maths plus FFTW, kept out of core,
 # which every layer links and which stays GLM-only.
 wrinkle_layer(wrinkle_normalmap normalmap wrinkle_core ${FFTW3F_THREADS_LIBRARY} PkgConfig::FFTW3F Threads::Threads)

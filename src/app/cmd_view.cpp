@@ -7,6 +7,7 @@
 #include "app/gpu_session.h"
 #include "app/render_request.h"
 #include "app/scene_builder.h"
+#include "core/procedural_textures.h"
 #include "viewer/control_file.h"
 #include "viewer/viewer_controls.h"
 #include "viewer/viewer_loop.h"
@@ -26,6 +27,11 @@ scripted runs:
   --dt SECONDS           fixed timestep of the light's animation per frame (default: wall-clock time)
   --animate-light        start with the light turning (key L toggles it)
   --present-mode NAME    fifo (default), mailbox, immediate
+
+on-screen UI (Dear ImGui; key U shows or hides it):
+  --no-ui                start with the panels hidden
+  --screenshot-ui        screenshots show the panels and the split's divider (default: the scene alone)
+  --ui-scale S           the panels' scale (default: the screen's content scale, for HiDPI)
 )";
 
 VkPresentModeKHR presentMode(const std::string& name) {
@@ -57,9 +63,9 @@ int runView(const std::vector<std::string>& rawArgs) {
             return 0;
         }
     auto options = renderOptionNames();
-    options.insert({"frames", "screenshot", "dt", "present-mode", "control"});
+    options.insert({"frames", "screenshot", "dt", "present-mode", "control", "ui-scale"});
     auto switches = renderSwitchNames();
-    switches.insert("animate-light");
+    switches.insert({"animate-light", "no-ui", "screenshot-ui"});
     if (!Args(argv, switches, options).has("size")) argv.insert(argv.end(), {"--size", "960x720"});
     Args args(argv, switches, options);
     RenderRequest request = parseRenderRequest(args, true);
@@ -71,6 +77,14 @@ int runView(const std::vector<std::string>& rawArgs) {
     view.frames = args.getInt("frames", 0, 0, 100000000);
     view.dt = args.getFloat("dt", 0.0f);
     view.animateLight = args.flag("animate-light");
+    view.ui = !args.flag("no-ui");
+    view.screenshotUi = args.flag("screenshot-ui");
+    view.uiScale = args.getFloat("ui-scale", 0.0f);
+    if (args.has("ui-scale") && !(view.uiScale >= 0.5f && view.uiScale <= 4.0f))
+        throw UsageError("--ui-scale must be in [0.5, 4]");
+    view.sceneChoices = proceduralSceneNames();
+    view.textureChoices = patternNames();
+    view.textureChoices.emplace_back("none");
     view.presentMode = presentMode(args.getChoice("present-mode", "fifo", {"fifo", "mailbox", "immediate"}));
     if (auto path = args.get("control")) view.control = *path;
     if (auto path = args.get("screenshot")) view.exitScreenshot = *path;
@@ -81,8 +95,17 @@ int runView(const std::vector<std::string>& rawArgs) {
 
     viewer::ViewerWindow window(request.size.x, request.size.y, "wrinkle");
     auto session = openRenderSession(args, viewer::ViewerWindow::requiredInstanceExtensions(), true);
-    viewer::ViewerLoop loop(window, *session, std::move(view));
-    return loop.run();
+    int status = 0;
+    {
+        viewer::ViewerLoop loop(window, *session, std::move(view));
+        status = loop.run();
+    }
+    // Tearing the loop down (timers, UI buffers, swapchain) is validated too.
+    if (status == 0 && session->validationMessages() > 0) {
+        std::fprintf(stderr, "wrinkle view: %d validation message(s) at exit\n", session->validationMessages());
+        status = 1;
+    }
+    return status;
 }
 
 } // namespace wrinkle::app

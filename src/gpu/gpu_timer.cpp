@@ -51,6 +51,15 @@ double GpuTimer::milliseconds() const {
     return double(ticks[1] - ticks[0]) * periodNs_ * 1e-6;
 }
 
+std::optional<double> GpuTimer::millisecondsIfDone() const {
+    uint64_t results[4] = {0, 0, 0, 0}; // each timestamp, then its availability
+    VkResult got = vkGetQueryPoolResults(context_.device(), timestamps_, 0, 2, sizeof results, results,
+                                         2 * sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WITH_AVAILABILITY_BIT);
+    if (got == VK_NOT_READY || results[1] == 0 || results[3] == 0) return std::nullopt;
+    WRINKLE_VK(got);
+    return double(results[2] - results[0]) * periodNs_ * 1e-6;
+}
+
 std::optional<uint64_t> GpuTimer::fragmentInvocations() const {
     if (!statistics_) return std::nullopt;
     uint64_t count = 0;

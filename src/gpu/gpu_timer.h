@@ -19,6 +19,8 @@ class GpuTimer {
     void begin(VkCommandBuffer cmd) const;
     void end(VkCommandBuffer cmd) const;
     double milliseconds() const;
+    // Without waiting: none while the commands have not completed (the viewer reads last frame's slot).
+    std::optional<double> millisecondsIfDone() const;
     std::optional<uint64_t> fragmentInvocations() const;
 
   private:

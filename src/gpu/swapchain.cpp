@@ -201,18 +201,13 @@ void Swapchain::record(Frame& frame, uint32_t imageIndex, const float clear[4], 
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     WRINKLE_VK(vkBeginCommandBuffer(cmd, &begin));
-    if (passes.beforeRendering) {
-        try {
-            passes.beforeRendering(cmd, uint32_t(&frame - frames_));
-        } catch (...) {
-            vkEndCommandBuffer(cmd); // never left recording: the caller records anew
-            throw;
-        }
-    }
-    beginAttachments(cmd, frame, imageIndex, clear);
-    bool rendering = true;
+    bool rendering = false;
     try {
-        recordPasses(cmd, uint32_t(&frame - frames_), imageIndex, passes, screenshot, rendering);
+        auto slot = uint32_t(&frame - frames_);
+        if (passes.beforeRendering) passes.beforeRendering(cmd, slot);
+        beginAttachments(cmd, frame, imageIndex, clear);
+        rendering = true;
+        recordPasses(cmd, slot, imageIndex, passes, screenshot, rendering);
         WRINKLE_VK(vkEndCommandBuffer(cmd));
     } catch (...) {
         if (rendering) vkCmdEndRendering(cmd);
@@ -230,6 +225,7 @@ void Swapchain::recordPasses(VkCommandBuffer cmd, uint32_t slot, uint32_t imageI
     if (passes.scene) passes.scene(cmd, slot);
     vkCmdEndRendering(cmd);
     rendering = false;
+    if (passes.afterScene) passes.afterScene(cmd, slot);
     bool copyBeforeOverlay = screenshot && (!passes.overlay || !passes.overlayInScreenshot);
     if (copyBeforeOverlay) recordScreenshotCopy(cmd, image);
     bool lastWasCopy = copyBeforeOverlay;

@@ -43,11 +43,14 @@ class Swapchain {
     // before this is called. Should a pass throw anyway, the frame is still submitted and presented (cleared,
     // with nothing drawn), so its fence, semaphores and image stay consistent, and the error is rethrown.
     struct Passes {
-        // Recorded before any rendering begins (the ray tracers' compute dispatch); may be empty.
+        // Recorded before any rendering begins (the ray tracers' compute dispatch, the frame timer's start);
+        // may be empty.
         std::function<void(VkCommandBuffer, uint32_t frameSlot)> beforeRendering;
         std::function<void(VkCommandBuffer, uint32_t frameSlot)> scene;
         std::function<void(VkCommandBuffer, uint32_t frameSlot)> overlay; // may be empty
         bool overlayInScreenshot = false;
+        // Outside any rendering, just after the scene pass (the frame timer's end).
+        std::function<void(VkCommandBuffer, uint32_t frameSlot)> afterScene;
     };
     bool drawFrame(VkExtent2D extent, const float clear[4], const Passes& passes, Image8* screenshot = nullptr);
     int recreations() const { return recreations_; }

@@ -49,6 +49,12 @@ std::unique_ptr<gpu::Swapchain> RenderSession::createSwapchain(VkSurfaceKHR surf
     return std::make_unique<gpu::Swapchain>(*context_, surface, extent, mode);
 }
 
+std::unique_ptr<OverlayRenderer> RenderSession::createOverlay(VkFormat colorFormat, const Image8& fontAtlas) {
+    return std::make_unique<OverlayRenderer>(*context_, *compiler_, colorFormat, fontAtlas, pipelineCache_->get());
+}
+
+std::unique_ptr<gpu::GpuTimer> RenderSession::createTimer() { return std::make_unique<gpu::GpuTimer>(*context_); }
+
 void RenderSession::waitIdle() { vkDeviceWaitIdle(context_->device()); }
 
 Image8 RenderSession::render(const Scene& scene, const DrawSettings& settings, int width, int height,

@@ -18,6 +18,7 @@
 #include "gpu/render_target.h"
 #include "gpu/shader_compiler.h"
 #include "gpu/swapchain.h"
+#include "render/overlay_renderer.h"
 #include "render/renderer.h"
 
 namespace wrinkle::render {
@@ -51,6 +52,10 @@ class RenderSession {
     gpu::GpuTimer& timer();
     // The viewer's window target; takes ownership of `surface`.
     std::unique_ptr<gpu::Swapchain> createSwapchain(VkSurfaceKHR surface, VkExtent2D extent, VkPresentModeKHR mode);
+    // The viewer's UI drawer for targets of `colorFormat` (the swapchain's overlay pass).
+    std::unique_ptr<OverlayRenderer> createOverlay(VkFormat colorFormat, const Image8& fontAtlas);
+    // A timer of its own per frame in flight (the viewer's frame-time graph; timer() is bench's).
+    std::unique_ptr<gpu::GpuTimer> createTimer();
 
     // Waits until the device has finished everything submitted. A headless render() writes uniform slot 0,
     // which a viewer frame still in flight may be reading: the viewer waits first.

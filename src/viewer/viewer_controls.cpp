@@ -69,6 +69,7 @@ const char* viewerKeyMap() {
   [ ]         move the divider          left drag on the divider  move it
   Space       play or pause an animated model's clip      N  next clip
   , .         scrub the clip back / on by 0.1 s          - =  half / double speed
+  U           show or hide the on-screen panels (never in screenshots unless --screenshot-ui)
   F1, H       print this key map        Esc, Q  quit
 )";
 }
@@ -132,6 +133,9 @@ void applyInput(const FrameInput& input, ViewerState& state, render::Scene& scen
             break;
         case GLFW_KEY_S:
             toggleSplit(state);
+            break;
+        case GLFW_KEY_U:
+            state.showUi = !state.showUi;
             break;
         case GLFW_KEY_LEFT_BRACKET:
         case GLFW_KEY_RIGHT_BRACKET:

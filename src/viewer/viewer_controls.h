@@ -22,6 +22,7 @@ struct ViewerState {
     SplitView split;         // the right half's change; off: one rendering across the window
     SplitView lastSplit = {SplitView::Change::Mode, "", 0.5f}; // what S turns back on (empty: the default)
     bool draggingDivider = false;
+    bool showUi = true; // the on-screen panels (key U)
     // Requests the loop carries out (they need the GPU or the file system).
     bool screenshot = false;
     bool reload = false;

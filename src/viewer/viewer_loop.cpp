@@ -4,15 +4,11 @@
 
 #include "core/error.h"
 #include "io/image_io.h"
-#include "render/split_draws.h"
 #include "shading_constants.h"
 
 namespace wrinkle::viewer {
 
 namespace {
-constexpr VkSampleCountFlagBits kSamples = VK_SAMPLE_COUNT_1_BIT;
-constexpr float kDividerColor[4] = {1.0f, 1.0f, 1.0f, 1.0f};
-constexpr uint32_t kDividerWidth = 2;
 
 void sceneBounds(const render::Scene& scene, glm::vec3& lo, glm::vec3& hi) {
     lo = glm::vec3(1e30f), hi = glm::vec3(-1e30f);
@@ -24,15 +20,28 @@ void sceneBounds(const render::Scene& scene, glm::vec3& lo, glm::vec3& hi) {
 }
 } // namespace
 
+namespace {
+std::string& problem() {
+    static std::string text;
+    return text;
+}
+} // namespace
+
 void say(const std::string& text) {
     std::printf("wrinkle view: %s\n", text.c_str());
     std::fflush(stdout);
+    if (text.rfind("cannot", 0) == 0) problem() = text;
 }
 
+const std::string& lastProblem() { return problem(); }
+
 ViewerLoop::ViewerLoop(ViewerWindow& window, render::RenderSession& session, ViewerOptions options)
-    : window_(window), session_(session), options_(std::move(options)), watcher_(session.compiler().shaderDir()) {
+    : window_(window), session_(session), options_(std::move(options)), watcher_(session.compiler().shaderDir()),
+      times_(session) {
     swapchain_ = session.createSwapchain(window.createSurface(session.context().instance()), window.framebufferSize(),
                                          options_.presentMode);
+    ui_ = std::make_unique<UiOverlay>(window, session, swapchain_->format(), options_.uiScale);
+    state_.showUi = options_.ui;
     if (options_.control) control_.emplace(*options_.control);
     state_.settings = good_ = options_.settings;
     state_.settings.progressive = good_.progressive = true; // the path tracer refines while the view holds still
@@ -44,17 +53,22 @@ ViewerLoop::ViewerLoop(ViewerWindow& window, render::RenderSession& session, Vie
     player_.adopt(options_.scene);
     if (player_.advance(0.0f)) player_.poseInto(options_.scene);
     // The first state must prepare, or there is nothing to draw: its error ends the command (exit 1).
-    session_.renderer().prepare(options_.scene, good_, swapchain_->format(), kSamples);
+    session_.renderer().prepare(options_.scene, good_, swapchain_->format(), kViewerSamples);
 }
+
+ViewerLoop::~ViewerLoop() { session_.waitIdle(); }
 
 int ViewerLoop::run() {
     auto last = std::chrono::steady_clock::now();
     while (!window_.shouldClose() && !state_.quit && (options_.frames == 0 || drawn_ < options_.frames)) {
         FrameInput input = window_.poll();
+        windowWidth_ = int(input.windowWidth);
+        filterForUi(input);
         VkExtent2D extent = window_.framebufferSize();
         applyInput(input, state_, options_.scene, float(extent.width) / float(std::max(1u, extent.height)));
         for (int key : input.keysPressed) player_.onKey(key);
         handleControl();
+        applyUiCommands();
         reloadShadersIfAsked();
         prepareRequested(); // keys change the request too: what does not prepare is reported and dropped
         auto now = std::chrono::steady_clock::now();
@@ -63,6 +77,7 @@ int ViewerLoop::run() {
         advanceLight(state_, options_.scene, options_.dt > 0.0f ? options_.dt : elapsed);
         updateSplitDifference(false);
         poseIfPlaying(options_.dt > 0.0f ? options_.dt : elapsed);
+        buildUi(); // last: the panels show the state this frame draws
         drawOneFrame(extent, elapsed);
     }
     say("drew " + std::to_string(drawn_) + " frames, " + std::to_string(swapchain_->recreations()) +
@@ -125,35 +140,6 @@ void ViewerLoop::apply(const ControlCommand& command, const std::string& line) {
     say("done " + line);
 }
 
-void ViewerLoop::applySplit(const ControlCommand& command) {
-    auto parsed = parseSplit(command.args, state_.split);
-    if (auto* reason = std::get_if<std::string>(&parsed)) {
-        say("cannot split: " + *reason);
-        return;
-    }
-    state_.split = std::get<SplitView>(parsed);
-    if (!prepareRequested() || !state_.split.on()) {
-        if (!state_.split.on()) say("split off");
-        return;
-    }
-    updateSplitDifference(true);
-    char number[64];
-    std::snprintf(number, sizeof number, "%.6f", difference_.value().value_or(-1.0));
-    say("split " + describeSides(good_, rightSettings(good_, goodSplit_)) + ", mean difference " + number);
-}
-
-void ViewerLoop::updateSplitDifference(bool now) {
-    if (!goodSplit_.on()) return difference_.reset();
-    VkExtent2D extent = swapchain_->extent();
-    try {
-        difference_.update(session_, options_.scene, good_, rightSettings(good_, goodSplit_), extent.width,
-                           extent.height, now);
-    } catch (const std::exception& e) {
-        say(std::string("cannot measure the split's difference: ") + e.what());
-        difference_.reset();
-    }
-}
-
 void ViewerLoop::setSceneFlag(const std::string& option, const std::string& value) {
     auto flags = sceneFlags_;
     std::erase_if(flags, [&](const auto& flag) { return flag.first == option; });
@@ -200,11 +186,11 @@ std::string ViewerLoop::sceneMode() const {
 }
 
 void ViewerLoop::prepareSides(const render::Scene& scene) {
-    session_.renderer().prepare(scene, state_.settings, swapchain_->format(), kSamples);
+    session_.renderer().prepare(scene, state_.settings, swapchain_->format(), kViewerSamples);
     if (!state_.split.on()) return;
     try {
         session_.renderer().prepare(scene, rightSettings(state_.settings, state_.split), swapchain_->format(),
-                                    kSamples);
+                                    kViewerSamples);
     } catch (const std::exception& e) {
         throw Error(std::string("the split's right side: ") + e.what());
     }
@@ -251,28 +237,6 @@ void ViewerLoop::reloadShadersIfAsked() {
         say("shaders reloaded");
 }
 
-gpu::Swapchain::Passes ViewerLoop::framePasses() {
-    gpu::Swapchain::Passes passes;
-    render::DrawSettings right = rightSettings(good_, goodSplit_);
-    // The ray tracers trace before the rendering begins (one traced image: the left side's, or else the right's).
-    passes.beforeRendering = [this, right](VkCommandBuffer cmd, uint32_t slot) {
-        const render::DrawSettings& traced = render::findMode(good_.mode).traced || !goodSplit_.on() ? good_ : right;
-        session_.renderer().recordBeforeRendering(cmd, swapchain_->extent(), options_.scene, traced, slot);
-    };
-    passes.scene = [this, right](VkCommandBuffer cmd, uint32_t slot) {
-        VkExtent2D size = swapchain_->extent();
-        uint32_t divider = goodSplit_.on() ? dividerColumn(state_.split, size.width) : size.width;
-        render::recordSplitDraws(session_.renderer(), cmd, swapchain_->format(), kSamples, size, options_.scene,
-                                 {&good_, &right, divider}, slot);
-    };
-    if (goodSplit_.on())
-        passes.overlay = [this](VkCommandBuffer cmd, uint32_t) {
-            VkExtent2D size = swapchain_->extent();
-            render::recordDivider(cmd, size, dividerColumn(state_.split, size.width), kDividerWidth, kDividerColor);
-        };
-    return passes;
-}
-
 bool ViewerLoop::drawOneFrame(VkExtent2D extent, float elapsed) {
     bool exitShot = options_.frames != 0 && drawn_ + 1 == options_.frames && options_.exitScreenshot;
     bool wantShot = state_.screenshot || exitShot;
@@ -288,6 +252,7 @@ bool ViewerLoop::drawOneFrame(VkExtent2D extent, float elapsed) {
     try {
         presented = swapchain_->drawFrame(extent, clear, framePasses(), wantShot ? &shot : nullptr);
     } catch (const std::exception& e) {
+        times_.forget(); // its timestamps were never submitted
         say(std::string("cannot draw this frame: ") + e.what()); // it was presented cleared; the loop goes on
         return false;
     }
@@ -312,6 +277,15 @@ void ViewerLoop::finishScreenshot(const Image8& shot) {
     try {
         io::writeImage(path, shot);
         if (screenshotLine_.empty()) say("screenshot " + path.string());
+        if (options_.screenshotUi && state_.showUi && panel_.size() == 4) {
+            VkExtent2D pixels = swapchain_->extent(); // the panel in pixels: window units times the HiDPI ratio
+            float ratio = float(pixels.width) / float(std::max(1, windowWidth_));
+            char text[128];
+            std::snprintf(text, sizeof text, "screenshot shows the UI panel at %.0f,%.0f size %.0fx%.0f",
+                          double(panel_[0] * ratio), double(panel_[1] * ratio), double(panel_[2] * ratio),
+                          double(panel_[3] * ratio));
+            say(text);
+        }
     } catch (const std::exception& e) {
         say(std::string("cannot write the screenshot: ") + e.what());
     }

@@ -20,7 +20,10 @@
 #include "viewer/animation_player.h"
 #include "viewer/control_file.h"
 #include "viewer/shader_watcher.h"
+#include "viewer/frame_times.h"
 #include "viewer/split_difference.h"
+#include "viewer/ui_overlay.h"
+#include "viewer/ui_panels.h"
 #include "viewer/viewer_controls.h"
 #include "viewer/viewer_window.h"
 
@@ -29,6 +32,8 @@ namespace wrinkle::viewer {
 // Rebuilds the scene from the command line with scene flags replaced (`set OPTION VALUE`): flag name without
 // "--" and value, in the order given. Throws wrinkle::Error (or a usage error) for a bad flag or file.
 using SceneRebuilder = std::function<render::Scene(const std::vector<std::pair<std::string, std::string>>&)>;
+
+constexpr VkSampleCountFlagBits kViewerSamples = VK_SAMPLE_COUNT_1_BIT; // the window draws single-sampled
 
 struct ViewerOptions {
     render::Scene scene;
@@ -41,16 +46,27 @@ struct ViewerOptions {
     std::optional<std::filesystem::path> control;
     std::optional<std::filesystem::path> exitScreenshot; // --screenshot: the last frame of a --frames run
     SceneRebuilder rebuild;
+    bool ui = true;            // the on-screen panels (false: --no-ui; key U toggles them)
+    bool screenshotUi = false; // --screenshot-ui: screenshots show the panels (and the split's divider)
+    float uiScale = 0.0f;      // --ui-scale; 0: the screen's content scale
+    std::vector<std::string> sceneChoices, textureChoices; // for the panels' buttons
 };
 
 class ViewerLoop {
   public:
     ViewerLoop(ViewerWindow& window, render::RenderSession& session, ViewerOptions options);
+    ~ViewerLoop(); // waits for the device first: the timers, UI buffers and swapchain may be in use
     // Draws until the window closes, `quit`, or --frames; returns the exit status (1 on validation messages).
     int run();
 
   private:
     void handleControl();
+    // The panels, built last in a frame so that they show what it draws; what they ask for is applied in
+    // the next frame, as control lines and key presses, before the control file's.
+    void buildUi();
+    void filterForUi(FrameInput& input);
+    void applyUiCommands();
+    UiFacts uiFacts() const;
     void apply(const ControlCommand& command, const std::string& line);
     void setSceneFlag(const std::string& option, const std::string& value);
     bool prepareRequested(); // adopts the requested state when it prepares; else reports and reverts
@@ -81,6 +97,11 @@ class ViewerLoop {
     render::DrawSettings good_;          // the last settings that prepared
     SplitView goodSplit_;                // the last split that prepared (its right side)
     SplitDifference difference_;
+    std::unique_ptr<UiOverlay> ui_;
+    UiRequests uiRequests_; // what the last frame's panels asked for
+    FrameTimes times_;
+    std::vector<float> panel_; // the main panel: x, y, w, h in window units
+    int windowWidth_ = 0;      // in window units (HiDPI: not pixels)
     std::vector<std::pair<std::string, std::string>> sceneFlags_; // `set` flags that built the scene
     bool sceneTextured_ = false; // built for a mode that samples textures
     int drawn_ = 0;
@@ -93,5 +114,7 @@ class ViewerLoop {
 
 // Prints a line "wrinkle view: TEXT" to stdout at once (the tests and scripts read it as it comes).
 void say(const std::string& text);
+// The last line said that began "cannot" (what went wrong, for the overlay); empty when none.
+const std::string& lastProblem();
 
 } // namespace wrinkle::viewer

@@ -78,6 +78,12 @@ VkExtent2D ViewerWindow::framebufferSize() const {
 void ViewerWindow::resize(int width, int height) { glfwSetWindowSize(window_, width, height); }
 void ViewerWindow::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 
+float ViewerWindow::contentScale() const {
+    float x = 1.0f, y = 1.0f;
+    glfwGetWindowContentScale(window_, &x, &y);
+    return std::max(x, y) > 0.0f ? std::max(x, y) : 1.0f;
+}
+
 void ViewerWindow::onKey(GLFWwindow* window, int key, int, int action, int) {
     auto* self = static_cast<ViewerWindow*>(glfwGetWindowUserPointer(window));
     if (action == GLFW_PRESS || action == GLFW_REPEAT) self->pending_.keysPressed.push_back(key);

@@ -42,6 +42,9 @@ class ViewerWindow {
     VkExtent2D framebufferSize() const;
     void resize(int width, int height);
     void setTitle(const std::string& title);
+    // The screen's content scale (HiDPI: 2 on a 200 % screen), the larger of its axes.
+    float contentScale() const;
+    GLFWwindow* handle() const { return window_; } // for the UI's GLFW backend
 
   private:
     static void onKey(GLFWwindow* window, int key, int scancode, int action, int mods);
