@@ -87,7 +87,7 @@ TEST(Bvh, EveryTriangleLivesInExactlyOneLeafInsideEveryBoxOnItsPath) {
     float cost = sahCost(scene.bvh);
     std::printf("torus %zu triangles: SAH cost %.1f, depth %d, %zu nodes\n", scene.triangles.size(), cost,
                 scene.bvh.depth, scene.bvh.nodes.size());
-    EXPECT_LT(cost, 0.02f * float(scene.triangles.size())); // measured 34.6 of 2304 triangles (1.5 %)
+    EXPECT_LT(cost, 0.02f * float(scene.triangles.size())); // measured 28.0 of 2304 triangles (1.2 %)
 }
 
 TEST(Bvh, TraversalFindsTheBruteForceHitOnRandomRays) {
@@ -120,9 +120,10 @@ TEST(Bvh, TraversalFindsTheBruteForceHitOnRandomRays) {
         twinAgree += same(twin);
         EXPECT_EQ(anyHit(scene, ray, 0.0f, 1e30f), expected.has_value());
     }
-    EXPECT_GT(hits, rays / 3); // measured 1,177 of 2,000
+    std::printf("%d of %d rays hit; the unordered twin agrees on %d\n", hits, rays, twinAgree);
+    EXPECT_GT(hits, 1200); // measured 1,351
     EXPECT_EQ(agree, rays);
-    EXPECT_LT(twinAgree, rays * 3 / 4) << "the unordered twin found the same hits: the test cannot fail";
+    EXPECT_LT(twinAgree, rays / 2) << "the unordered twin found the same hits"; // measured 658
 }
 
 // The traced tessellated sphere against the exact ray-cast sphere of the reference renderer: a different
@@ -145,12 +146,14 @@ TEST(RayTracer, TessellatedSphereConvergesToTheAnalyticSphere) {
     options.bounces = 0; // a lone sphere: mirror rays only see the background
     int pixels = 0;
     float error = meanAbs(traceImage(scene, view.width, view.height, options), exact, pixels);
-    EXPECT_GT(pixels, 1500);
-    EXPECT_LT(error, 0.002f) << error; // measured 0.00044 (linear units)
+    std::printf("traced 256x128 sphere vs the analytic one: mean %.5f over %d px\n", error, pixels);
+    EXPECT_GT(pixels, 4500);           // measured 4,864
+    EXPECT_LT(error, 0.0001f) << error; // measured 0.00005 (linear units; the facets of 256 x 128)
     // The twin: the other BRDF, the real code asked the wrong way.
     options.brdf = Brdf::CookTorrance;
     float twin = meanAbs(traceImage(scene, view.width, view.height, options), exact, pixels);
-    EXPECT_GT(twin, 0.01f) << twin; // measured 0.021
+    std::printf("  twin (Cook-Torrance against Blinn-Phong): %.5f\n", twin);
+    EXPECT_GT(twin, 0.04f) << twin; // measured 0.079
 }
 
 // A unit quad on the floor and a small square held above it, the light straight above: the square's shadow
