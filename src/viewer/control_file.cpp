@@ -42,7 +42,7 @@ const std::map<std::string, Arity>& verbs() {
         {"brdf", {1, 0}},       {"variant", {1, 0}}, {"set", {2, 0}},         {"frames", {1, 1}},
         {"quit", {0, 0}},       {"split", {1, 0, 2}}, {"split-at", {1, 0, 0, true}},
         {"animation", {1, 0}},  {"time", {1, 0}},   {"play", {0, 0}},         {"pause", {0, 0}},
-        {"speed", {1, 0}}};
+        {"speed", {1, 0}},      {"open", {1, 0, 64}}};
     return table;
 }
 
@@ -102,7 +102,9 @@ const char* controlFileHelp() {
                            set OPTION VALUE (any scene flag of render, e.g. set normal map.png, set texture
                            bricks, set scene model.glb) | frames N (draw N more, then say done) | quit |
                            split off|MODE|brdf NAME|variant NAME (the right half: the left's settings with
-                           that one change; prints the two halves' mean difference) | split-at X (0..1)
+                           that one change; prints the two halves' mean difference) | split-at X (0..1) |
+                           open [model|albedo|normal|height] PATH (loads off the frame; the old scene draws
+                           until the new one is ready, and stays when the file fails)
                          animated glTF files: animation N|NAME|off | time SECONDS | play | pause |
                            speed FACTOR (the first clip plays from the start unless --animation/--time)
 )";

@@ -70,6 +70,8 @@ const char* viewerKeyMap() {
   Space       play or pause an animated model's clip      N  next clip
   , .         scrub the clip back / on by 0.1 s          - =  half / double speed
   U           show or hide the on-screen panels (never in screenshots unless --screenshot-ui)
+  drop a file on the window: a .gltf/.glb opens as the scene, an image as the base colour (with Shift
+              held: the normal map, Ctrl: the height map); the old scene draws until the new is ready
   F1, H       print this key map        Esc, Q  quit
 )";
 }

@@ -69,6 +69,8 @@ int ViewerLoop::run() {
         for (int key : input.keysPressed) player_.onKey(key);
         handleControl();
         applyUiCommands();
+        for (const auto& [role, path] : input.dropped) startOpen(role, path, "open " + role + " " + path);
+        takeLoadedScene();
         reloadShadersIfAsked();
         prepareRequested(); // keys change the request too: what does not prepare is reported and dropped
         auto now = std::chrono::steady_clock::now();
@@ -129,6 +131,14 @@ void ViewerLoop::apply(const ControlCommand& command, const std::string& line) {
     }
     if (verb == "set") setSceneFlag(command.args[0], command.args[1]);
     if (verb == "split") applySplit(command);
+    if (verb == "open") {
+        bool role = command.args.size() > 1 && (command.args[0] == "model" || command.args[0] == "albedo" ||
+                                                 command.args[0] == "normal" || command.args[0] == "height");
+        std::string rest = line.substr(line.find("open") + 4); // the path is the rest: names may have spaces
+        if (role) rest = rest.substr(rest.find(command.args[0]) + command.args[0].size());
+        rest.erase(0, rest.find_first_not_of(" \t"));
+        return startOpen(role ? command.args[0] : "", rest, line); // "done" once it loaded or failed
+    }
     if (verb == "split-at") {
         state_.split.at = float(command.fraction);
         say("split at " + command.args[0]);
@@ -160,7 +170,11 @@ bool ViewerLoop::rebuildScene(const std::vector<std::pair<std::string, std::stri
     }
     auto withMode = flags;
     withMode.emplace_back("mode", sceneMode()); // the scene `render --mode` builds for this mode
-    render::Scene scene = options_.rebuild(withMode);
+    adoptScene(options_.rebuild(withMode), keepView);
+    return true;
+}
+
+void ViewerLoop::adoptScene(render::Scene scene, bool keepView) {
     prepareSides(scene);
     if (keepView) { // the same scene with other inputs: keep the view and the light
         scene.camera = options_.scene.camera;
@@ -176,7 +190,46 @@ bool ViewerLoop::rebuildScene(const std::vector<std::pair<std::string, std::stri
     sceneTextured_ = render::findMode(sceneMode()).needsUvs;
     sceneBounds(options_.scene, state_.boundsLo, state_.boundsHi);
     session_.renderer().releaseUnusedMeshes();
-    return true;
+}
+
+void ViewerLoop::startOpen(const std::string& role, const std::string& path, const std::string& line) {
+    auto flag = openFlag(role, path);
+    if (auto* reason = std::get_if<std::string>(&flag)) {
+        say("cannot open " + path + ": " + *reason);
+        say("done " + line);
+        return;
+    }
+    auto [option, value] = std::get<std::pair<std::string, std::string>>(flag);
+    if (!options_.rebuild || loader_.busy()) {
+        say("cannot open " + path + ": " + (options_.rebuild ? "still loading '" + loader_.loading() + "'"
+                                                              : std::string("this viewer has no scene source")));
+        say("done " + line);
+        return;
+    }
+    auto flags = sceneFlags_;
+    std::erase_if(flags, [&](const auto& f) { return f.first == option; });
+    flags.emplace_back(option, value);
+    auto withMode = flags;
+    withMode.emplace_back("mode", sceneMode());
+    say("loading " + path);
+    loader_.start([rebuild = options_.rebuild, withMode] { return rebuild(withMode); }, flags, line, option != "scene");
+}
+
+void ViewerLoop::takeLoadedScene() {
+    auto loaded = loader_.finished();
+    if (!loaded) return;
+    std::string path = loaded->flags.back().second;
+    try {
+        if (!loaded->scene) throw Error(loaded->error);
+        adoptScene(std::move(*loaded->scene), loaded->keepView);
+        sceneFlags_ = std::move(loaded->flags);
+        if (!loaded->keepView) options_.sceneName = path;
+        say("opened " + path);
+    } catch (const std::exception& e) {
+        std::string why = e.what(); // the loaders' errors name the file already
+        say("cannot open " + (why.rfind(path, 0) == 0 ? why : path + ": " + why) + " (still drawing the last scene)");
+    }
+    say("done " + loaded->line);
 }
 
 std::string ViewerLoop::sceneMode() const {

@@ -21,6 +21,7 @@
 #include "viewer/control_file.h"
 #include "viewer/shader_watcher.h"
 #include "viewer/frame_times.h"
+#include "viewer/scene_loader.h"
 #include "viewer/split_difference.h"
 #include "viewer/ui_overlay.h"
 #include "viewer/ui_panels.h"
@@ -79,6 +80,10 @@ class ViewerLoop {
     // on procedural scenes): the scene is rebuilt when a request crosses between textured and untextured
     // modes, and by `set`. Throws what the rebuild or its prepare throws; false without a scene source.
     bool rebuildScene(const std::vector<std::pair<std::string, std::string>>& flags, bool keepView);
+    void adoptScene(render::Scene scene, bool keepView); // prepares it and draws it from now on; throws
+    // `open`: builds the scene with the file on a worker; the old scene draws until takeLoadedScene().
+    void startOpen(const std::string& role, const std::string& path, const std::string& line);
+    void takeLoadedScene();
     void reloadShadersIfAsked();
     void poseIfPlaying(float dt); // an animated scene's next pose, prepared before it is drawn
     bool drawOneFrame(VkExtent2D extent, float elapsed);
@@ -97,6 +102,7 @@ class ViewerLoop {
     render::DrawSettings good_;          // the last settings that prepared
     SplitView goodSplit_;                // the last split that prepared (its right side)
     SplitDifference difference_;
+    SceneLoader loader_; // its worker touches only its own members and a copy of the rebuilder
     std::unique_ptr<UiOverlay> ui_;
     UiRequests uiRequests_; // what the last frame's panels asked for
     FrameTimes times_;

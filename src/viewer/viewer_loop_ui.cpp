@@ -28,7 +28,7 @@ UiFacts ViewerLoop::uiFacts() const {
     facts.timingSetting = setting(good_) + (goodSplit_.on() ? " split " + goodSplit_.value : "");
     facts.flatSetting = setting({"flat", good_.brdf, "none"});
     if (goodSplit_.on()) facts.difference = difference_.value();
-    facts.status = lastProblem();
+    facts.status = loader_.busy() ? "loading " + loader_.loading() + " ..." : lastProblem();
     return facts;
 }
 

@@ -31,6 +31,7 @@ ViewerWindow::ViewerWindow(int width, int height, const std::string& title) {
     glfwSetScrollCallback(window_, &ViewerWindow::onScroll);
     glfwSetCursorPosCallback(window_, &ViewerWindow::onCursor);
     glfwSetMouseButtonCallback(window_, &ViewerWindow::onMouseButton);
+    glfwSetDropCallback(window_, &ViewerWindow::onDrop);
 }
 
 ViewerWindow::~ViewerWindow() {
@@ -96,6 +97,17 @@ void ViewerWindow::onScroll(GLFWwindow* window, double, double dy) {
 void ViewerWindow::onMouseButton(GLFWwindow* window, int button, int action, int) {
     auto* self = static_cast<ViewerWindow*>(glfwGetWindowUserPointer(window));
     if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS) self->pending_.leftPressed = true;
+}
+
+void ViewerWindow::onDrop(GLFWwindow* window, int count, const char** paths) {
+    auto* self = static_cast<ViewerWindow*>(glfwGetWindowUserPointer(window));
+    auto held = [window](int left, int right) {
+        return glfwGetKey(window, left) == GLFW_PRESS || glfwGetKey(window, right) == GLFW_PRESS;
+    };
+    std::string role = held(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT)       ? "normal"
+                       : held(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL) ? "height"
+                                                                             : "";
+    for (int i = 0; i < count; ++i) self->pending_.dropped.emplace_back(role, paths[i]);
 }
 
 void ViewerWindow::onCursor(GLFWwindow* window, double x, double y) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -22,6 +23,9 @@ struct FrameInput {
     double cursorX = -1, cursorY = -1;
     double windowWidth = 0;
     bool leftDown = false, leftPressed = false;
+    // Files dropped on the window: (role, path); the role from the keys held while dropping: Shift a
+    // normal map, Ctrl a height map, else "" (a model by its extension, any other file a base colour).
+    std::vector<std::pair<std::string, std::string>> dropped;
 };
 
 class ViewerWindow {
@@ -51,6 +55,7 @@ class ViewerWindow {
     static void onScroll(GLFWwindow* window, double dx, double dy);
     static void onCursor(GLFWwindow* window, double x, double y);
     static void onMouseButton(GLFWwindow* window, int button, int action, int mods);
+    static void onDrop(GLFWwindow* window, int count, const char** paths);
 
     GLFWwindow* window_ = nullptr;
     FrameInput pending_;
