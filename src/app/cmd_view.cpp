@@ -21,17 +21,17 @@ constexpr const char* kViewHelp = R"(usage: wrinkle view [options]
 Opens a window (GLFW; under Xvfb too) and draws the scene live. Takes every `render` flag; --size is the
 window size (default 960x720). Press F1 in the window for the key map.
 
+on-screen UI (Dear ImGui; key U shows or hides it):
+  --no-ui                start with the panels hidden
+  --screenshot-ui        screenshots show the panels and the split's divider (default: the scene alone)
+  --ui-scale S           the panels' scale (default: the screen's content scale, for HiDPI)
+
 scripted runs:
   --frames N             draw N frames, then exit (default 0: until the window closes)
   --screenshot FILE      write the last frame to FILE (PNG) when exiting
   --dt SECONDS           fixed timestep of the light's animation per frame (default: wall-clock time)
   --animate-light        start with the light turning (key L toggles it)
   --present-mode NAME    fifo (default), mailbox, immediate
-
-on-screen UI (Dear ImGui; key U shows or hides it):
-  --no-ui                start with the panels hidden
-  --screenshot-ui        screenshots show the panels and the split's divider (default: the scene alone)
-  --ui-scale S           the panels' scale (default: the screen's content scale, for HiDPI)
 )";
 
 VkPresentModeKHR presentMode(const std::string& name) {

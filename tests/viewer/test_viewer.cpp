@@ -30,6 +30,8 @@ void replaceInFile(const std::filesystem::path& path, const std::string& from, c
 
 class Viewer : public XvfbTest {};
 
+// The on-screen panels show by default (issue 18): this screenshot is taken with them on screen, and matching
+// the headless render is what shows they stay out of screenshots without --screenshot-ui (ViewerUi.*).
 TEST_F(Viewer, ScreenshotMatchesTheHeadlessRender) {
     auto dir = outputDir("ViewerScreenshot");
     std::string out;
