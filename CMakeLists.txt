@@ -76,8 +76,8 @@ target_include_directories(wrinkle_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(wrinkle_options INTERFACE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
                                                      GLM_ENABLE_EXPERIMENTAL)
 
-# ---- one library per layer; arrows point one way: app -> viewer -> render -> gpu -> core, io -> core, compare -> io,
-# normalmap -> core
+# ---- one library per layer; arrows point one way: app -> viewer -> render -> gpu -> core, app -> check -> request ->
+# render, io -> core, compare -> io, normalmap -> core
 function(wrinkle_layer name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
   list(FILTER sources EXCLUDE REGEX ".*/main\\.cpp$")
@@ -114,7 +114,14 @@ wrinkle_layer(wrinkle_viewer viewer wrinkle_render wrinkle_io wrinkle_compare wr
 # Normal-map analysis and integration (inspect, normal2height): core's maths plus FFTW, kept out of core,
 # which every layer links and which stays GLM-only.
 wrinkle_layer(wrinkle_normalmap normalmap wrinkle_core ${FFTW3F_THREADS_LIBRARY} PkgConfig::FFTW3F Threads::Threads)
-wrinkle_layer(wrinkle_app app wrinkle_viewer wrinkle_render wrinkle_io wrinkle_compare wrinkle_normalmap)
+# What a render is asked to do, from its flags (render, view, bench, check and the GPU tests parse alike), and the
+# render session those flags open: below app, so nothing that draws needs the CLI.
+wrinkle_layer(wrinkle_request request wrinkle_render wrinkle_io wrinkle_normalmap)
+# `wrinkle check`: suites (TOML), goldens, twins, JSON, JUnit and the HTML report.
+pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
+wrinkle_layer(wrinkle_check check wrinkle_request wrinkle_compare wrinkle_io PkgConfig::TOMLPLUSPLUS)
+wrinkle_layer(wrinkle_app app wrinkle_viewer wrinkle_check wrinkle_request wrinkle_render wrinkle_io wrinkle_compare
+              wrinkle_normalmap)
 
 add_executable(wrinkle src/app/main.cpp)
 target_link_libraries(wrinkle PRIVATE wrinkle_app)

@@ -9,6 +9,7 @@ packages=(
   glslang-dev glslang-tools spirv-tools
   libglfw3-dev libimgui-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenimageio-dev openimageio-tools libpng-dev libturbojpeg0-dev libdeflate-dev libfftw3-dev
+  libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth fonts-dejavu-core
   clang # scripts/fuzz.sh: libFuzzer (-fsanitize=fuzzer), the fuzz preset only

@@ -43,11 +43,17 @@ file(GLOB fuzz_target_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
 list(FILTER fuzz_target_sources EXCLUDE REGEX ".*/fuzz_main\\.cpp$")
 target_sources(wrinkle_badinput_tests PRIVATE ${fuzz_target_sources})
 target_link_libraries(wrinkle_badinput_tests PRIVATE wrinkle_compare)
-wrinkle_test_suite(wrinkle_gpu_tests gpu wrinkle_app wrinkle_render wrinkle_io wrinkle_compare)
+wrinkle_test_suite(wrinkle_gpu_tests gpu wrinkle_check wrinkle_request wrinkle_render wrinkle_io wrinkle_compare)
 if(TARGET wrinkle_gpu_tests)
   target_compile_definitions(wrinkle_gpu_tests PRIVATE WRINKLE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 endif()
 wrinkle_test_suite(wrinkle_app_tests app wrinkle_app)
+# The golden image suite (tests/golden/suite.toml), through `wrinkle check` as a user runs it: one process for
+# every case and its must-fail twin; the report lands in <build>/test-output/golden-report/index.html.
+add_test(NAME golden_suite COMMAND wrinkle check ${CMAKE_CURRENT_SOURCE_DIR}/golden/suite.toml
+         --report ${CMAKE_BINARY_DIR}/test-output/golden-report
+         --junit ${CMAKE_BINARY_DIR}/test-output/golden-report/junit.xml)
+set_tests_properties(golden_suite PROPERTIES ENVIRONMENT "${WRINKLE_TEST_ENV}" LABELS gpu)
 wrinkle_test_suite(wrinkle_normalmap_tests normalmap wrinkle_normalmap wrinkle_io)
 # Image metrics against third-party reference values (FLIP: tests/compare/flip_reference).
 wrinkle_test_suite(wrinkle_compare_tests compare wrinkle_compare wrinkle_io)

@@ -6,11 +6,11 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "app/args.h"
+#include "request/args.h"
 #include "app/commands.h"
-#include "app/gpu_session.h"
-#include "app/render_request.h"
-#include "app/scene_builder.h"
+#include "request/gpu_session.h"
+#include "request/render_request.h"
+#include "request/scene_builder.h"
 #include "core/error.h"
 #include "core/ray_tracer.h"
 #include "gpu/gpu_timer.h"
@@ -18,6 +18,8 @@
 #include "render/trace_geometry.h"
 
 namespace wrinkle::app {
+
+using namespace request; // the flags, the scene they describe and the session they open
 
 namespace {
 constexpr const char* kBenchHelp = R"(usage: wrinkle bench [options]

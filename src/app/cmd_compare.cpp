@@ -1,16 +1,18 @@
 // `wrinkle compare EXPECTED ACTUAL`: the metrics (pixel differences, SSIM, NVIDIA's FLIP), pass/fail against
 // thresholds, and pictures of the difference.
-#include "app/args.h"
+#include "request/args.h"
 #include "app/commands.h"
 #include "compare/diff_images.h"
 #include "compare/flip.h"
 #include "compare/metrics.h"
+#include "compare/tolerance.h"
 #include "core/error.h"
 #include "io/image_io.h"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -80,28 +82,22 @@ struct Results {
     float pixelsPerDegree;
 };
 
+// The thresholds given as flags (compare/tolerance.h names them), each broken one as "NAME VALUE vs LIMIT".
 std::vector<std::string> failedThresholds(const Args& args, const Results& r) {
+    compare::Tolerances limits;
+    for (const auto& info : compare::toleranceTable())
+        if (args.has(info.name)) limits[info.name] = args.getFloat(info.name, 0.0f);
+    const bool byDefault = !limits.any();
+    if (byDefault) limits["max-mean"] = 1.0;
     std::vector<std::string> failures;
-    auto over = [&](const char* name, double value, bool isMax) {
-        if (auto limit = args.get(name)) {
-            double l = args.getFloat(name, 0.0f);
-            if (isMax ? value > l : value < l)
-                failures.push_back(std::string(name) + " " + std::to_string(value) + " vs " + *limit);
-        }
-    };
-    bool anyGiven = false;
-    for (const char* name :
-         {"max-mean", "max-abs", "max-rmse", "min-psnr", "min-ssim", "max-over", "max-flip"})
-        anyGiven |= args.has(name);
-    if (!anyGiven && r.pixels.meanAbs > 1.0)
-        failures.push_back("max-mean " + std::to_string(r.pixels.meanAbs) + " vs 1 (default)");
-    over("max-mean", r.pixels.meanAbs, true);
-    over("max-abs", r.pixels.maxAbs, true);
-    over("max-rmse", r.pixels.rmse, true);
-    over("min-psnr", r.pixels.psnr, false);
-    over("min-ssim", r.pixels.ssim, false);
-    over("max-over", r.pixels.overThreshold, true);
-    over("max-flip", r.flip.mean, true);
+    for (const auto& info : compare::toleranceTable()) {
+        auto limit = limits.limit(info.name);
+        if (!limit) continue;
+        double value = compare::metricValue(info.name, r.pixels, r.flip);
+        if (info.isMaximum ? value > *limit : value < *limit)
+            failures.push_back(std::string(info.name) + " " + std::to_string(value) + " vs " +
+                               (byDefault ? std::string("1 (default)") : *args.get(info.name)));
+    }
     return failures;
 }
 
@@ -150,9 +146,9 @@ int runCompare(const std::vector<std::string>& argv) {
         std::fputs(kCompareHelp, stdout);
         return 0;
     }
-    Args args(argv, {"json"},
-              {"max-mean", "max-abs", "max-rmse", "min-psnr", "min-ssim", "max-over", "max-flip", "threshold",
-               "mask", "diff", "diff-scale", "strip", "flip-map", "flip-ppd"});
+    std::set<std::string> options{"threshold", "mask", "diff", "diff-scale", "strip", "flip-map", "flip-ppd"};
+    for (const auto& info : compare::toleranceTable()) options.insert(info.name);
+    Args args(argv, {"json"}, options);
     if (args.positionals().size() != 2) throw UsageError("expected two images: EXPECTED ACTUAL (see --help)");
     std::string maskKind = args.getChoice("mask", "none", {"none", "foreground", "interior"});
     double threshold = args.getFloat("threshold", 1.0f);

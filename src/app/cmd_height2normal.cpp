@@ -10,7 +10,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "app/args.h"
+#include "request/args.h"
 #include "app/commands.h"
 #include "app/file_args.h"
 #include "core/error.h"

@@ -7,14 +7,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/args.h"
+#include "request/args.h"
 #include "app/commands.h"
 #include "app/file_args.h"
-#include "app/normal_map_inspection.h"
+#include "request/normal_map_inspection.h"
 #include "core/error.h"
 #include "core/height_to_normal.h"
 
 namespace wrinkle::app {
+
+using namespace request; // the flags, the scene they describe and the session they open
 namespace {
 
 namespace fs = std::filesystem;

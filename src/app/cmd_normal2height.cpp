@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "app/args.h"
+#include "request/args.h"
 #include "app/commands.h"
 #include "app/file_args.h"
 #include "core/error.h"

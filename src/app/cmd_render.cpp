@@ -1,15 +1,17 @@
 // `wrinkle render`: one scene, one mode (or every mode on a contact sheet), headless, to an image file.
 #include <cstdio>
 
-#include "app/args.h"
+#include "request/args.h"
 #include "app/commands.h"
-#include "app/gpu_session.h"
-#include "app/render_request.h"
-#include "app/scene_builder.h"
+#include "request/gpu_session.h"
+#include "request/render_request.h"
+#include "request/scene_builder.h"
 #include "io/contact_sheet.h"
 #include "io/image_io.h"
 
 namespace wrinkle::app {
+
+using namespace request; // the flags, the scene they describe and the session they open
 
 namespace {
 constexpr const char* kRenderHelp = R"(usage: wrinkle render [options] -o OUTPUT

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/args.h"
+#include "request/args.h"
 #include "app/commands.h"
 #include "io/gltf_writer.h"
 

@@ -2,11 +2,11 @@
 // the target differs (a swapchain image instead of an offscreen one). The loop lives in src/viewer.
 #include <cstdio>
 
-#include "app/args.h"
+#include "request/args.h"
 #include "app/commands.h"
-#include "app/gpu_session.h"
-#include "app/render_request.h"
-#include "app/scene_builder.h"
+#include "request/gpu_session.h"
+#include "request/render_request.h"
+#include "request/scene_builder.h"
 #include "core/procedural_textures.h"
 #include "viewer/control_file.h"
 #include "viewer/viewer_controls.h"
@@ -14,6 +14,8 @@
 #include "viewer/viewer_window.h"
 
 namespace wrinkle::app {
+
+using namespace request; // the flags, the scene they describe and the session they open
 
 namespace {
 constexpr const char* kViewHelp = R"(usage: wrinkle view [options]

@@ -5,7 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "request/args.h"
+
 namespace wrinkle::app {
+
+// The request layer's command-line vocabulary, which every sub-command speaks.
+using request::Args;
+using request::joinChoices;
+using request::UsageError;
+using request::wantsHelp;
 
 int runRender(const std::vector<std::string>& args);
 int runHeight2Normal(const std::vector<std::string>& args);
@@ -15,5 +23,6 @@ int runTangents(const std::vector<std::string>& args);
 int runCompare(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
 int runView(const std::vector<std::string>& args);
+int runCheck(const std::vector<std::string>& args);
 
 } // namespace wrinkle::app

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "app/args.h"
+#include "app/commands.h"
 
 namespace wrinkle::app {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/args.h"
+#include "request/args.h"
 #include "app/commands.h"
 #include "core/error.h"
 #include "core/timings.h"
@@ -22,6 +22,7 @@ commands:
   tangents       write a glTF model back with wrinkle's tangent frames (TANGENT attributes)
   compare        compare two images: metrics, thresholds, diff pictures (exit 1 when over)
   bench          GPU time per frame of each mode, against flat in the same run
+  check          image CI: render a suite of scenes, compare with goldens, JUnit XML, HTML report
   view           interactive viewer (GLFW window): orbit camera, mode keys, hot reload, screenshots
 
 every command takes --timings: at the end it prints where its time went, phase by phase, on stderr
@@ -66,9 +67,10 @@ int main(int argc, char** argv) {
         if (command == "compare") return wrinkle::app::runCompare(args);
         if (command == "bench") return wrinkle::app::runBench(args);
         if (command == "view") return wrinkle::app::runView(args);
+        if (command == "check") return wrinkle::app::runCheck(args);
         std::fprintf(stderr, "wrinkle: unknown command '%s'\n%s", command.c_str(), kUsage);
         return 2;
-    } catch (const wrinkle::app::UsageError& e) {
+    } catch (const wrinkle::request::UsageError& e) {
         std::fprintf(stderr, "wrinkle %s: %s\n", command.c_str(), e.what());
         return 2;
     } catch (const std::exception& e) {

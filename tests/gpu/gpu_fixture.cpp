@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "app/render_request.h"
+#include "request/render_request.h"
 #include "gpu/shader_compiler.h"
 
 namespace wrinkle::test {
@@ -28,8 +28,8 @@ void GpuTest::TearDown() {
 }
 
 Image8 GpuTest::renderFlags(const std::vector<std::string>& argv, int size) {
-    app::Args args(argv, app::renderSwitchNames(), app::renderOptionNames());
-    app::RenderRequest request = app::parseRenderRequest(args);
+    request::Args args(argv, request::renderSwitchNames(), request::renderOptionNames());
+    request::RenderRequest request = request::parseRenderRequest(args);
     return render(request.scene, request.settings, size, size);
 }
 

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/render_request.h"
+#include "request/render_request.h"
 #include "core/error.h"
 #include "gpu/gltf_cells.h"
 #include "gpu/gpu_fixture.h"
@@ -46,8 +46,8 @@ class GltfPairs : public GpuTest {
                                          vec(centre + glm::vec3(0, 0, kDistance)), "--target", vec(centre),
                                          "--fov", std::to_string(fov), "--light", vec(centre + glm::vec3(30, 40, 50))};
         argv.insert(argv.end(), extra.begin(), extra.end());
-        app::Args args(argv, app::renderSwitchNames(), app::renderOptionNames());
-        app::RenderRequest request = app::parseRenderRequest(args);
+        request::Args args(argv, request::renderSwitchNames(), request::renderOptionNames());
+        request::RenderRequest request = request::parseRenderRequest(args);
         Image8 image = render(request.scene, request.settings, kSize, kSize);
         io::writeImage(outputDir("GltfPairs-" + name) / "render.png", image);
 

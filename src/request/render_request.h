@@ -11,11 +11,12 @@
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
-#include "app/args.h"
+#include "request/args.h"
+#include "request/asset_cache.h"
 #include "render/renderer.h"
 #include "render/scene.h"
 
-namespace wrinkle::app {
+namespace wrinkle::request {
 
 struct RenderRequest {
     render::DrawSettings settings;
@@ -33,9 +34,13 @@ const char* renderOptionsHelp();
 
 // Throws UsageError for bad flags and wrinkle::Error for unreadable texture files. `modesChangeLive` (the
 // viewer): every texture is decoded, since any mode may be drawn; otherwise only what the request's draws read.
-RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive = false);
+// `assets`: meshes and textures kept across requests (null: none kept).
+RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive = false, AssetCache* assets = nullptr);
+
+// The options whose value names a file (see sceneFileOptionNames).
+const std::vector<std::string>& renderFileOptionNames();
 
 // "-o FILE" is "--output FILE".
 std::vector<std::string> expandShortOptions(std::vector<std::string> args);
 
-} // namespace wrinkle::app
+} // namespace wrinkle::request

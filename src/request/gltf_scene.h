@@ -4,11 +4,11 @@
 
 #include <filesystem>
 
-#include "app/args.h"
-#include "app/scene_builder.h"
+#include "request/args.h"
+#include "request/scene_builder.h"
 #include "render/scene.h"
 
-namespace wrinkle::app {
+namespace wrinkle::request {
 
 // True when `name` (a --scene value) names a glTF file rather than a procedural scene.
 bool isGltfPath(const std::string& name);
@@ -16,7 +16,8 @@ bool isGltfPath(const std::string& name);
 // `reads.textures`: the mode samples textures through uvs, so a primitive without uvs is an error naming it;
 // the textures no draw reads are not decoded. Prints the loader's warnings to stderr, one line each,
 // prefixed with the file.
+// The loaded file is kept in `assets` by its path and the load options, for later requests.
 render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path, const SceneReads& reads,
-                             float aspect);
+                             float aspect, AssetCache& assets);
 
-} // namespace wrinkle::app
+} // namespace wrinkle::request

@@ -11,7 +11,7 @@
 
 #include <glm/glm.hpp>
 
-namespace wrinkle::app {
+namespace wrinkle::request {
 
 class UsageError : public std::runtime_error {
   public:
@@ -48,4 +48,4 @@ std::string joinChoices(const std::vector<std::string>& choices);
 // True when any argument is -h or --help (checked before parsing, so help works beside any mistake).
 bool wantsHelp(const std::vector<std::string>& argv);
 
-} // namespace wrinkle::app
+} // namespace wrinkle::request

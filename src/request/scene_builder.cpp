@@ -1,6 +1,6 @@
 // The scene flags shared by `render`, `view` and `bench`: a procedural object (core/procedural.h) or a glTF
-// file (app/gltf_scene.h), a camera, one point light, a material and its maps.
-#include "app/scene_builder.h"
+// file (request/gltf_scene.h), a camera, one point light, a material and its maps.
+#include "request/scene_builder.h"
 
 #include "core/timings.h"
 
@@ -8,15 +8,15 @@
 #include <cstdio>
 #include <memory>
 
-#include "app/gltf_scene.h"
-#include "app/normal_map_inspection.h"
+#include "request/gltf_scene.h"
+#include "request/normal_map_inspection.h"
 
 #include "core/error.h"
 #include "core/procedural.h"
 #include "core/procedural_textures.h"
 #include "io/image_io.h"
 
-namespace wrinkle::app {
+namespace wrinkle::request {
 
 const std::vector<std::string>& sceneOptionNames() {
     static const std::vector<std::string> names = {
@@ -25,6 +25,11 @@ const std::vector<std::string>& sceneOptionNames() {
         "specular",  "shininess",    "texture",   "texture-size", "albedo",      "height",
         "normal",    "normal-scale", "height-strength", "normal-convention", "camera", "missing-normals",
         "tangents",  "animation",    "time"};
+    return names;
+}
+
+const std::vector<std::string>& sceneFileOptionNames() {
+    static const std::vector<std::string> names = {"scene", "albedo", "height", "normal"};
     return names;
 }
 
@@ -82,12 +87,14 @@ textures (used by bump, normalmap-*, debug-* and, for the albedo, fragment):
 std::vector<std::string> proceduralSceneNames() { return {"sphere", "torus", "plane", "cube"}; }
 
 namespace {
-std::shared_ptr<const Mesh> proceduralMesh(const std::string& name, int tessellation) {
-    timings::Scope timed("mesh");
-    if (name == "sphere") return std::make_shared<Mesh>(makeUvSphere(2 * tessellation, tessellation));
-    if (name == "torus") return std::make_shared<Mesh>(makeTorus(2 * tessellation, tessellation));
-    if (name == "plane") return std::make_shared<Mesh>(makePlane(tessellation));
-    return std::make_shared<Mesh>(makeCube());
+std::shared_ptr<const Mesh> proceduralMesh(const std::string& name, int tessellation, AssetCache& assets) {
+    return assets.get<Mesh>("mesh:" + name + ":" + std::to_string(tessellation), [&]() -> std::shared_ptr<const Mesh> {
+        timings::Scope timed("mesh");
+        if (name == "sphere") return std::make_shared<Mesh>(makeUvSphere(2 * tessellation, tessellation));
+        if (name == "torus") return std::make_shared<Mesh>(makeTorus(2 * tessellation, tessellation));
+        if (name == "plane") return std::make_shared<Mesh>(makePlane(tessellation));
+        return std::make_shared<Mesh>(makeCube());
+    });
 }
 
 float clampedFloat(const Args& args, const std::string& name, float fallback, float min, float max) {
@@ -105,8 +112,8 @@ Image8 toRgba8(const Image8& image) {
     return out;
 }
 
-render::MaterialMaps proceduralMaps(const Args& args, bool textured) {
-    render::MaterialMaps maps = textureFileFlags(args);
+render::MaterialMaps proceduralMaps(const Args& args, bool textured, AssetCache& assets) {
+    render::MaterialMaps maps = textureFileFlags(args, assets);
     std::string fallback = textured && !args.has("normal") && !args.has("height") ? "rivets" : "none";
     std::vector<std::string> choices = patternNames();
     choices.emplace_back("none");
@@ -114,9 +121,17 @@ render::MaterialMaps proceduralMaps(const Args& args, bool textured) {
     if (pattern == "none") return maps;
     Pattern p = parsePattern(pattern);
     int size = args.getInt("texture-size", 256, 4, 8192);
-    if (!maps.height) maps.height = std::make_shared<ImageF>(makePatternHeight(p, size));
-    if (!maps.normal) maps.normal = std::make_shared<Image8>(makePatternNormalMap(p, size, maps.heightStrength));
-    if (!maps.baseColor) maps.baseColor = std::make_shared<Image8>(makePatternAlbedo(p, size));
+    std::string key = pattern + ":" + std::to_string(size);
+    if (!maps.height)
+        maps.height = assets.get<ImageF>("pattern-height:" + key,
+                                         [&] { return std::make_shared<ImageF>(makePatternHeight(p, size)); });
+    if (!maps.normal)
+        maps.normal = assets.get<Image8>("pattern-normal:" + key + ":" + std::to_string(maps.heightStrength), [&] {
+            return std::make_shared<Image8>(makePatternNormalMap(p, size, maps.heightStrength));
+        });
+    if (!maps.baseColor)
+        maps.baseColor = assets.get<Image8>("pattern-albedo:" + key,
+                                            [&] { return std::make_shared<Image8>(makePatternAlbedo(p, size)); });
     return maps;
 }
 } // namespace
@@ -147,28 +162,36 @@ Material materialFlags(const Args& args) {
     return material;
 }
 
-render::MaterialMaps textureFileFlags(const Args& args) {
+render::MaterialMaps textureFileFlags(const Args& args, AssetCache& assets) {
     render::MaterialMaps maps;
     maps.normalScale = args.getFloat("normal-scale", 1.0f);
     maps.heightStrength = clampedFloat(args, "height-strength", kDefaultHeightStrength, 0.0f, 1e6f);
-    if (auto file = args.get("albedo")) maps.baseColor = std::make_shared<Image8>(toRgba8(io::readImage8(*file)));
-    if (auto file = args.get("height")) maps.height = std::make_shared<ImageF>(io::readImageFloat(*file));
+    if (auto file = args.get("albedo"))
+        maps.baseColor = assets.get<Image8>("albedo:" + *file,
+                                            [&] { return std::make_shared<Image8>(toRgba8(io::readImage8(*file))); });
+    if (auto file = args.get("height"))
+        maps.height = assets.get<ImageF>("height:" + *file,
+                                         [&] { return std::make_shared<ImageF>(io::readImageFloat(*file)); });
     if (auto file = args.get("normal")) {
-        const Image8 stored = io::readImage8(*file);
         const bool dx = args.getChoice("normal-convention", "gl", {"gl", "dx"}) == "dx";
-        if (auto warning = conventionWarning(stored, *file, dx ? GreenAxis::YDown : GreenAxis::YUp))
-            std::fprintf(stderr, "wrinkle: warning: %s\n", warning->c_str());
-        Image8 normal = toRgba8(stored);
-        if (dx)
-            for (std::size_t i = 1; i < normal.pixels.size(); i += 4) normal.pixels[i] = uint8_t(255 - normal.pixels[i]);
-        maps.normal = std::make_shared<Image8>(std::move(normal));
+        maps.normal = assets.get<Image8>("normal:" + std::string(dx ? "dx:" : "gl:") + *file, [&] {
+            const Image8 stored = io::readImage8(*file);
+            if (auto warning = conventionWarning(stored, *file, dx ? GreenAxis::YDown : GreenAxis::YUp))
+                std::fprintf(stderr, "wrinkle: warning: %s\n", warning->c_str());
+            Image8 normal = toRgba8(stored);
+            if (dx)
+                for (std::size_t i = 1; i < normal.pixels.size(); i += 4) normal.pixels[i] = uint8_t(255 - normal.pixels[i]);
+            return std::make_shared<Image8>(std::move(normal));
+        });
     }
     return maps;
 }
 
-render::Scene buildScene(const Args& args, const SceneReads& reads, float aspect) {
+render::Scene buildScene(const Args& args, const SceneReads& reads, float aspect, AssetCache* cache) {
+    AssetCache forThisRequest;
+    AssetCache& assets = cache ? *cache : forThisRequest;
     std::string name = args.get("scene", "sphere");
-    if (isGltfPath(name)) return buildGltfScene(args, name, reads, aspect);
+    if (isGltfPath(name)) return buildGltfScene(args, name, reads, aspect, assets);
     std::vector<std::string> choices = proceduralSceneNames();
     choices.emplace_back("a .gltf or .glb file");
     if (std::find(choices.begin(), choices.end() - 1, name) == choices.end() - 1)
@@ -182,12 +205,12 @@ render::Scene buildScene(const Args& args, const SceneReads& reads, float aspect
     applyLightFlags(args, scene, {3.0f, 4.0f, 5.0f});
 
     render::SceneObject object;
-    object.mesh = proceduralMesh(name, tessellation);
+    object.mesh = proceduralMesh(name, tessellation, assets);
     object.material = materialFlags(args);
-    object.maps = proceduralMaps(args, reads.textures);
+    object.maps = proceduralMaps(args, reads.textures, assets);
     if (object.maps.baseColor) object.material.baseColor = args.getVec3("base-color", {1.0f, 1.0f, 1.0f});
     scene.objects.push_back(std::move(object));
     return scene;
 }
 
-} // namespace wrinkle::app
+} // namespace wrinkle::request

@@ -1,8 +1,8 @@
-#include "app/gpu_session.h"
+#include "request/gpu_session.h"
 
 #include <cstdio>
 
-namespace wrinkle::app {
+namespace wrinkle::request {
 
 const std::vector<std::string>& gpuOptionNames() {
     static const std::vector<std::string> names = {"device", "shader-dir"};
@@ -47,4 +47,4 @@ int validationExitStatus(const render::RenderSession& session, const std::string
     return 1;
 }
 
-} // namespace wrinkle::app
+} // namespace wrinkle::request

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "app/args.h"
+#include "request/args.h"
 #include "render/render_session.h"
 
-namespace wrinkle::app {
+namespace wrinkle::request {
 
 const std::vector<std::string>& gpuOptionNames();   // device, shader-dir
 const std::vector<std::string>& gpuSwitchNames();   // validation, no-cache
@@ -22,4 +22,4 @@ std::unique_ptr<render::RenderSession> openRenderSession(const Args& args,
 // Exit status 1 with a line on stderr when validation reported anything; 0 otherwise.
 int validationExitStatus(const render::RenderSession& session, const std::string& command);
 
-} // namespace wrinkle::app
+} // namespace wrinkle::request

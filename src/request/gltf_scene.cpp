@@ -1,19 +1,19 @@
 // A glTF file as a render::Scene (glTF 2.0 §3.7.3: each node's matrix is the lecture's per-model matrix;
 // §3.9: metallic-roughness materials map onto Cook-Torrance, base colour and normal textures onto the
 // material's maps).
-#include "app/gltf_scene.h"
+#include "request/gltf_scene.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
 
-#include "app/scene_builder.h"
+#include "request/scene_builder.h"
 #include "core/error.h"
 #include "core/orbit_camera.h"
 #include "io/gltf_loader.h"
 #include "io/gltf_pose.h"
 
-namespace wrinkle::app {
+namespace wrinkle::request {
 
 bool isGltfPath(const std::string& name) {
     std::string ext = std::filesystem::path(name).extension().string();
@@ -70,7 +70,8 @@ Camera sceneCamera(const Args& args, const io::GltfScene& gltf, float aspect, gl
     return camera;
 }
 
-// The file's clips, posing the scene's objects from the loaded file (no reading again: gltf_pose.h).
+// The file's clips, posing the scene's objects from a copy of the loaded file (no reading again: gltf_pose.h;
+// the copy, since posing changes it and the loaded one may serve later requests).
 std::shared_ptr<const render::SceneAnimations> animationsOf(io::GltfScene gltf, bool deformTangents) {
     auto animations = std::make_shared<render::SceneAnimations>();
     for (const Animation& a : gltf.rig->animations) {
@@ -95,7 +96,7 @@ std::shared_ptr<const render::SceneAnimations> animationsOf(io::GltfScene gltf, 
 } // namespace
 
 render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path, const SceneReads& reads,
-                             float aspect) {
+                             float aspect, AssetCache& assets) {
     io::GltfLoadOptions options;
     options.decodeNormalTextures = reads.normalMaps;
     options.decodeMetallicRoughness = reads.metallicRoughness;
@@ -109,9 +110,17 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
     options.animation = args.get("animation", "");
     if (args.has("time")) options.time = args.getFloat("time", 0.0f);
     options.deformTangents = !args.flag("unskinned-tangents");
-    io::GltfScene gltf = io::loadGltf(path, options);
-    for (const std::string& warning : gltf.warnings)
-        std::fprintf(stderr, "wrinkle: %s: warning: %s\n", path.string().c_str(), warning.c_str());
+    std::string key = "gltf:" + std::to_string(options.decodeNormalTextures) + std::to_string(options.decodeMetallicRoughness) +
+                      std::to_string(options.regenerateTangents) + std::to_string(int(options.tangentRule)) +
+                      std::to_string(int(options.missingNormals)) + std::to_string(options.deformTangents) + ":" +
+                      options.animation + ":" + (options.time ? std::to_string(*options.time) : "-") + ":" + path.string();
+    std::shared_ptr<const io::GltfScene> loaded = assets.get<io::GltfScene>(key, [&] {
+        auto scene = std::make_shared<io::GltfScene>(io::loadGltf(path, options));
+        for (const std::string& warning : scene->warnings) // once per file, not per request
+            std::fprintf(stderr, "wrinkle: %s: warning: %s\n", path.string().c_str(), warning.c_str());
+        return scene;
+    });
+    const io::GltfScene& gltf = *loaded;
     if (gltf.draws.empty()) throw Error(path.string() + ": the scene draws nothing (no mesh is placed by its nodes)");
 
     render::Scene scene;
@@ -121,7 +130,7 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
     applyLightFlags(args, scene, centre + radius * glm::vec3(3.0f, 4.0f, 5.0f));
 
     Material blinnPhong = materialFlags(args);
-    render::MaterialMaps overrides = textureFileFlags(args);
+    render::MaterialMaps overrides = textureFileFlags(args, assets);
     for (std::size_t d = 0; d < gltf.draws.size(); ++d) {
         const io::GltfDraw& draw = gltf.draws[d];
         render::SceneObject object = objectFor(gltf, draw, blinnPhong);
@@ -138,8 +147,8 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
         object.maps.heightStrength = overrides.heightStrength;
         scene.objects.push_back(std::move(object));
     }
-    if (!gltf.rig->animations.empty()) scene.animations = animationsOf(std::move(gltf), !args.flag("unskinned-tangents"));
+    if (!gltf.rig->animations.empty()) scene.animations = animationsOf(gltf, !args.flag("unskinned-tangents"));
     return scene;
 }
 
-} // namespace wrinkle::app
+} // namespace wrinkle::request

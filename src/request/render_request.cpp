@@ -1,10 +1,10 @@
-#include "app/render_request.h"
+#include "request/render_request.h"
 
-#include "app/gpu_session.h"
-#include "app/scene_builder.h"
+#include "request/gpu_session.h"
+#include "request/scene_builder.h"
 #include "core/error.h"
 
-namespace wrinkle::app {
+namespace wrinkle::request {
 
 std::set<std::string> renderOptionNames() {
     std::set<std::string> names{"mode", "brdf", "variant", "size", "msaa", "output", "bounces", "samples", "seed"};
@@ -47,7 +47,9 @@ std::vector<std::string> expandShortOptions(std::vector<std::string> args) {
     return args;
 }
 
-RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive) {
+const std::vector<std::string>& renderFileOptionNames() { return sceneFileOptionNames(); }
+
+RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive, AssetCache* assets) {
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
     RenderRequest request;
     request.allModes = args.flag("all-modes");
@@ -74,9 +76,9 @@ RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive) {
         reads.normalMaps = mode.samplesNormalMap;
         reads.metallicRoughness = mode.lit && settings.brdf == Brdf::CookTorrance;
     }
-    request.scene = buildScene(args, reads, float(request.size.x) / float(request.size.y));
+    request.scene = buildScene(args, reads, float(request.size.x) / float(request.size.y), assets);
     if (auto output = args.get("output")) request.output = *output;
     return request;
 }
 
-} // namespace wrinkle::app
+} // namespace wrinkle::request

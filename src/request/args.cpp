@@ -1,10 +1,10 @@
-#include "app/args.h"
+#include "request/args.h"
 
 #include <charconv>
 #include <cmath>
 #include <sstream>
 
-namespace wrinkle::app {
+namespace wrinkle::request {
 
 std::string joinChoices(const std::vector<std::string>& choices) {
     std::string out;
@@ -120,4 +120,4 @@ bool wantsHelp(const std::vector<std::string>& argv) {
     return false;
 }
 
-} // namespace wrinkle::app
+} // namespace wrinkle::request

@@ -1,6 +1,6 @@
 // What `wrinkle inspect` finds in a normal map (see normal_map_inspection.h). The maths is src/normalmap;
 // this file decides which findings are faults and says each in one line.
-#include "app/normal_map_inspection.h"
+#include "request/normal_map_inspection.h"
 
 #include <cctype>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 
-namespace wrinkle::app {
+namespace wrinkle::request {
 namespace {
 
 namespace fs = std::filesystem;
@@ -183,4 +183,4 @@ std::optional<std::string> conventionWarning(const Image8& image, const fs::path
            conventionName(declared);
 }
 
-} // namespace wrinkle::app
+} // namespace wrinkle::request

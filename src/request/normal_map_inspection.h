@@ -15,7 +15,7 @@
 #include "normalmap/normal_field.h"
 #include "normalmap/tiling.h"
 
-namespace wrinkle::app {
+namespace wrinkle::request {
 
 struct DeclaredConvention {
     GreenAxis green = GreenAxis::YUp;
@@ -56,4 +56,4 @@ std::optional<std::string> conventionWarning(const Image8& image, const std::fil
 
 std::string conventionName(GreenAxis green); // "OpenGL (y-up)" / "DirectX (y-down)"
 
-} // namespace wrinkle::app
+} // namespace wrinkle::request

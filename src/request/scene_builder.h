@@ -4,14 +4,17 @@
 #include <string>
 #include <vector>
 
-#include "app/args.h"
+#include "request/args.h"
+#include "request/asset_cache.h"
 #include "render/scene.h"
 
-namespace wrinkle::app {
+namespace wrinkle::request {
 
 // The flags every scene-drawing command accepts (names without the leading "--"), and its switches.
 const std::vector<std::string>& sceneOptionNames();
 const std::vector<std::string>& sceneSwitchNames();
+// The options that name a file (a suite gives them relative to itself); --scene only when not procedural.
+const std::vector<std::string>& sceneFileOptionNames();
 // The --help text for them.
 const char* sceneOptionsHelp();
 
@@ -27,7 +30,8 @@ struct SceneReads {
 };
 
 // `aspect` (width / height) frames a glTF scene's bounds.
-render::Scene buildScene(const Args& args, const SceneReads& reads, float aspect = 1.0f);
+// `assets`: keeps meshes and decoded textures for later requests (`wrinkle check`); null: nothing is kept.
+render::Scene buildScene(const Args& args, const SceneReads& reads, float aspect = 1.0f, AssetCache* assets = nullptr);
 
 // The pieces buildScene assembles, shared with the glTF scene.
 void applyLightFlags(const Args& args, render::Scene& scene, glm::vec3 defaultLight);
@@ -35,6 +39,6 @@ void applyLightFlags(const Args& args, render::Scene& scene, glm::vec3 defaultLi
 float fieldOfViewFlag(const Args& args);
 void applyCameraFlags(const Args& args, Camera& camera);
 Material materialFlags(const Args& args);          // --base-color, --metallic, --roughness, ...
-render::MaterialMaps textureFileFlags(const Args& args); // --albedo, --normal, --height and their scales
+render::MaterialMaps textureFileFlags(const Args& args, AssetCache& assets); // --albedo, --normal, --height and their scales
 
-} // namespace wrinkle::app
+} // namespace wrinkle::request
