@@ -7,11 +7,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/env.sh
 build="${1:-build/release}"
+wrinkle="${WRINKLE:-$build/wrinkle}"
 suite="${2:-tests/golden/suite.toml}"
 out="$(mktemp -d)"
 run() { # name, then environment assignments
   local name="$1"; shift
-  env "$@" "$build/wrinkle" check "$suite" --json "$out/$name.json" >"$out/$name.txt" 2>&1 || true
+  env "$@" "$wrinkle" check "$suite" --json "$out/$name.json" >"$out/$name.txt" 2>&1 || true
 }
 run default
 run width128 LP_NATIVE_VECTOR_WIDTH=128

@@ -148,6 +148,8 @@ int runCheck(const std::vector<std::string>& argv) {
             run.cases.push_back(runner.run(*c));
             printProgress(run.cases.back(), run.cases.size(), selected.size());
         }
+        run.assetsMade = runner.assets().misses();
+        run.assetsReused = runner.assets().hits();
         run.totalMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         if (auto file = args.get("json")) check::writeJson(*file, run);
         if (auto file = args.get("junit")) check::writeJunit(*file, run);

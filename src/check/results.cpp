@@ -99,6 +99,7 @@ void writeJson(const fs::path& file, const RunSummary& run) {
     Json j = {{"wrinkle_check", 1},       {"suite", run.suite},
               {"shards", {run.shard}},    {"total_ms", run.totalMilliseconds},
               {"session_ms", run.sessionMilliseconds}, {"counts", countsJson(countOf(run.cases))},
+              {"assets", {{"made", run.assetsMade}, {"reused", run.assetsReused}}},
               {"cases", cases}};
     writeTextAtomically(file, j.dump(1) + "\n");
 }

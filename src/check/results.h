@@ -15,6 +15,7 @@ struct RunSummary {
     std::string shard;     // "I/N"
     double totalMilliseconds = 0.0; // the whole process, from main
     double sessionMilliseconds = 0.0; // opening the render session (device, caches)
+    int assetsMade = 0, assetsReused = 0; // meshes, textures and models: made once, then reused by later cases
     std::vector<CaseResult> cases;
 };
 

@@ -190,10 +190,15 @@ SuiteCase readCase(const toml::table& table, const Defaults& defaults, const Pla
 
 } // namespace
 
+// From scripts/check_robustness.sh on wrinkle's golden suite (goldens made at llvmpipe's defaults, 256-bit
+// vectors): at 128-bit vectors one case of 18 moves, sphere-bump-bricks-ct, by mean 0.048 with 40 of 16384 pixels
+// (0.0024) more than a step off, one of them by 105 — so no max-abs survives a change of CPU; one thread moves
+// nothing. The weakest must-fail twin (msaa=1 on sphere-fragment-msaa4) is at mean 0.316 and 0.0212 over. The
+// limits sit between: 2x and 4x above the drift, 3x and 2x below that twin.
 compare::Tolerances builtInTolerances() {
     compare::Tolerances t;
-    t["max-mean"] = 0.5;
-    t["max-abs"] = 16.0;
+    t["max-mean"] = 0.1;
+    t["max-over"] = 0.01;
     return t;
 }
 

@@ -101,6 +101,11 @@ TEST(CheckCli, AFailingCaseExitsOneWithItsJunitFailureAndComesFirstInTheReport) 
     EXPECT_EQ(results["counts"]["failed"], 1);
     EXPECT_EQ(results["cases"][1]["status"], "fail");
     EXPECT_GT(results["cases"][1]["metrics"]["mean_abs"].get<double>(), 0.05);
+    // One sphere mesh (tessellation 8) for the three cases and the twin, the bricks maps made once: made 4
+    // (mesh, bricks height, normal and albedo), reused 3 (the mesh by b, c and c's twin; the twin's maps are
+    // not the case's: flip-green changes none, so they are reused too: 3 more).
+    EXPECT_EQ(results["assets"]["made"], 4) << results["assets"];
+    EXPECT_EQ(results["assets"]["reused"], 6) << results["assets"];
 }
 
 TEST(CheckCli, AMissingGoldenExitsTwoAndUpdateWritesItButNotUnderCi) {
