@@ -201,7 +201,7 @@ void dropOrphanWeights(tinygltf::Model& model) {
 // tinygltf writes an object without properties as null ("nodes": [null]: an empty node, a grouping node with no
 // name), which no reader takes back, tinygltf included. Such a node, texture or scene gets an empty extras
 // object, which keeps it {} (found by the tangents fuzzer).
-void keepEmptyObjects(tinygltf::Model& model) {
+void keepEmptyObjects(const Source& input, tinygltf::Model& model) {
     const tinygltf::Value empty{tinygltf::Value::Object{}};
     auto bare = [](const auto& object) {
         return object.name.empty() && object.extensions.empty() && object.extras.Type() == tinygltf::NULL_TYPE;
@@ -214,6 +214,12 @@ void keepEmptyObjects(tinygltf::Model& model) {
         if (bare(t) && t.source < 0 && t.sampler < 0) t.extras = empty;
     for (auto& scene : model.scenes)
         if (bare(scene) && scene.nodes.empty()) scene.extras = empty;
+    // A skin without joints (glTF asks for one at least) tinygltf writes without its "joints", and then
+    // refuses to read: such a file is refused here, before anything is written.
+    for (std::size_t i = 0; i < model.skins.size(); ++i)
+        if (model.skins[i].joints.empty())
+            input.fail("skin " + std::to_string(i) + " has no joints (glTF requires one at least): it cannot be "
+                       "written back");
 }
 
 void writeAtomically(const Source& out, const tinygltf::Model& model, bool binary) {
@@ -253,7 +259,7 @@ TangentRewriteReport writeGltfWithTangents(const fs::path& input, const fs::path
     embedImages(model, appender, report.warnings);
     for (const GltfPrimitive& p : scene.primitives) rewritePrimitive(p, model, appender, report);
     dropOrphanWeights(model);
-    keepEmptyObjects(model);
+    keepEmptyObjects(source, model);
     model.asset.generator = "wrinkle tangents" + (model.asset.generator.empty() ? "" : " (from " + model.asset.generator + ")");
     writeAtomically(out, model, extension == ".glb");
     return report;
