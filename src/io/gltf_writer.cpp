@@ -113,7 +113,9 @@ void mergeBuffers(const Source& source, tinygltf::Model& model) {
 void embedImages(tinygltf::Model& model, BufferAppender& appender, std::vector<std::string>& warnings) {
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         tinygltf::Image& image = model.images[i];
-        if (image.bufferView >= 0 || image.uri.empty()) continue;
+        // A data URI's bytes are in image.image with an empty uri (tinygltf keeps the uri of files only): such
+        // an image was skipped here and written with neither uri nor buffer view (found by the tangents fuzzer).
+        if (image.bufferView >= 0 || (image.uri.empty() && image.image.empty())) continue;
         const std::vector<unsigned char>& bytes = image.image;
         const bool png = png::hasPngSignature(bytes.data(), bytes.size());
         const bool jpeg = jpeg::hasSignature(bytes.data(), bytes.size());
