@@ -113,7 +113,13 @@ std::string tangentsTarget(const std::uint8_t* data, std::size_t size) {
     } catch (const Error& e) {
         return withoutScratch(e.what());
     }
-    // What `wrinkle tangents` wrote must load, with the frames it wrote (supplied, not rebuilt).
+    // What `wrinkle tangents` wrote must load, with the frames it wrote (supplied, not rebuilt), wherever the
+    // input loads with its textures decoded (the rewrite decodes none: a corrupt texture goes through).
+    try {
+        (void)io::loadGltf(path);
+    } catch (const Error& e) {
+        return "rewritten, but the input itself is refused: " + withoutScratch(e.what());
+    }
     try {
         checkScene(io::loadGltf(output), "after wrinkle tangents rewrote it");
     } catch (const Error& e) {
