@@ -119,13 +119,17 @@ void embedImages(tinygltf::Model& model, BufferAppender& appender, std::vector<s
         const std::vector<unsigned char>& bytes = image.image;
         const bool png = png::hasPngSignature(bytes.data(), bytes.size());
         const bool jpeg = jpeg::hasSignature(bytes.data(), bytes.size());
-        if (!png && !jpeg) {
+        if (!png && !jpeg && !image.uri.empty()) {
             warnings.push_back("image " + std::to_string(i) + " (" + image.uri.substr(0, 64) +
                                ") is neither PNG nor JPEG data: its uri is kept as it is");
             continue;
         }
+        if (!png && !jpeg) // a data URI has no uri to keep: its bytes go into the buffer as they are
+            warnings.push_back("image " + std::to_string(i) + " (a data URI) is neither PNG nor JPEG data: its "
+                               "bytes are kept as they are");
         image.bufferView = appender.view(bytes.data(), bytes.size(), 0);
-        image.mimeType = png ? "image/png" : "image/jpeg";
+        if (png || jpeg) image.mimeType = png ? "image/png" : "image/jpeg";
+        else if (image.mimeType.empty()) image.mimeType = "application/octet-stream";
         image.uri.clear();
     }
 }
