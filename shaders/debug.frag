@@ -6,12 +6,7 @@
 #include "lib/frame.glsl"
 #include "lib/material.glsl"
 #include "lib/textured_fragment.glsl"
-
-// Undo the _SRGB target's encoding, so that the stored byte is round(value * 255).
-vec3 asStoredBytes(vec3 value) {
-    vec3 v = clamp(value, 0.0, 1.0);
-    return mix(v / 12.92, pow((v + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), v));
-}
+#include "lib/stored_bytes.glsl"
 
 void main() {
     vec3 value = vec3(0.0);
@@ -30,9 +25,5 @@ void main() {
 #elif defined(DEBUG_HEIGHT)
     value = vec3(texture(heightMap, inUv).r);
 #endif
-#ifdef LINEAR_TARGET
-    outColor = vec4(value, 1.0);
-#else
-    outColor = vec4(asStoredBytes(value), 1.0);
-#endif
+    outColor = debugOutput(value);
 }

@@ -23,6 +23,7 @@ WRINKLE_BLOCK(ObjectUniforms, 0, 0) {
     vec4 surface;             // x: metallic, y: roughness, z: Blinn-Phong specular, w: Blinn-Phong shininess
     vec4 maps;                // x: normal scale (glTF), y: height strength, z: alpha cutoff, w: flags
     vec4 flatColor;           // rgb: the `flat` mode's constant colour (linear)
+    vec4 parallax;            // x: height scale in scene units (0: --height-strength texels), y, z: min, max steps
 }
 WRINKLE_BLOCK_END(object)
 

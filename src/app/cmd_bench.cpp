@@ -36,6 +36,8 @@ Prints median, p10 and p90 milliseconds per frame and the ratio of each median t
   --warmup N             untimed frames per mode first (default 10)
   --bounces N, --samples N   raytrace's mirror bounces, pathtrace's paths per pixel (per frame)
   --json FILE            also write the results as JSON
+  --pom-steps MIN,MAX    the parallax modes' layers (default 8,32); e.g. --modes parallax,parallax-steep,
+                         parallax-occlusion times the family against flat
 
 raytrace also prints rays per second: the rays the CPU reference tracer casts for the same image (primary,
 shadow and bounce rays, core/ray_tracer.h), over the GPU's median frame time.
@@ -117,6 +119,7 @@ int runBench(const std::vector<std::string>& argv) {
         for (const auto& brdfName : brdfs) {
             if (!render::findMode(mode).lit && brdfName != brdfs[0]) continue;
             render::DrawSettings settings{mode, render::parseBrdf(brdfName), "none"};
+            settings.pomSteps = parallaxStepsFlag(args);
             const render::VariantInfo* v = nullptr;
             try {
                 v = render::findVariant(variant, mode);

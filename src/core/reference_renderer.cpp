@@ -2,51 +2,11 @@
 // lighting with every vector normalised per pixel; slide "Normal Mapping in tangent space" for the quad).
 #include "core/reference_renderer.h"
 
-#include "core/error.h"
-#include "core/spaces.h"
+#include "core/reference_raycast.h"
 
 #include <cmath>
 
 namespace wrinkle {
-namespace {
-
-struct SurfaceHit {
-    bool hit = false;
-    glm::vec3 position{0.0f}; // model space
-    glm::vec3 normal{0.0f};   // model space, unit: the normal the BRDF sees
-};
-
-// Casts one model-space ray per pixel centre and shades what `intersect` reports.
-template <typename Intersect>
-ImageF renderModelSpace(const ReferenceView& view, const glm::mat4& model, Intersect intersect) {
-    if (!isRigidWithUniformScale(model))
-        throw Error(
-            "the reference renderer needs a rigid model matrix (rotation, translation, uniform scale)");
-    glm::mat4 toModel = glm::inverse(model);
-    glm::vec3 eye = worldToModelPoint(model, view.camera.eye);
-    glm::vec3 light = worldToModelPoint(model, view.light.position);
-    LightSample sample = view.light.sample();
-    ImageF image(view.width, view.height, 4);
-    for (int y = 0; y < view.height; ++y) {
-        for (int x = 0; x < view.width; ++x) {
-            Ray world = pixelRay(view.camera, view.width, view.height, x, y);
-            glm::vec3 direction = glm::normalize(transformDirection(toModel, world.direction));
-            SurfaceHit s = intersect(eye, direction);
-            glm::vec3 colour = kBackgroundColor;
-            if (s.hit) {
-                glm::vec3 l = glm::normalize(light - s.position);
-                glm::vec3 v = glm::normalize(eye - s.position);
-                colour = shade(view.brdf, view.material, sample, s.normal, l, v);
-            }
-            for (int c = 0; c < 3; ++c)
-                image.at(x, y, c) = colour[c];
-            image.at(x, y, 3) = s.hit ? 1.0f : 0.0f;
-        }
-    }
-    return image;
-}
-
-} // namespace
 
 TangentNormalFn tangentNormalFromHeight(HeightFn height, float quadSize, float uvStep) {
     return [height = std::move(height), quadSize, uvStep](glm::vec2 uv) {

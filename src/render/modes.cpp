@@ -7,6 +7,10 @@
 namespace wrinkle::render {
 
 namespace {
+bool isParallaxMode(const std::string& name) {
+    return name == "parallax" || name == "parallax-steep" || name == "parallax-occlusion";
+}
+
 std::string join(const std::vector<std::string>& names) {
     std::string out;
     for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -23,6 +27,14 @@ const std::vector<ModeInfo>& modes() {
             {"bump", "bump", "Bump Mapping (Blinn 1978), per pixel in model space", {}, true, true, true},
             {"normalmap-object", "normalmap_object", "Normal Mapping in object space", {}, true, true, true},
             {"normalmap-tangent", "normalmap_tangent", "Normal Mapping in tangent space", {}, true, true, true},
+            // Beyond the lecture: the parallax family, on the tangent-space vectors of the mode above.
+            {"parallax", "parallax", "Beyond the lecture: parallax mapping (Kaneko 2001), offset limiting (Welsh 2004)",
+             {"PARALLAX_OFFSET"}, true, true, true},
+            {"parallax-steep", "parallax", "Beyond the lecture: steep parallax mapping (McGuire & McGuire 2005)",
+             {"PARALLAX_STEEP"}, true, true, true},
+            {"parallax-occlusion", "parallax",
+             "Beyond the lecture: parallax occlusion mapping with soft self-shadows (Tatarchuk 2006)",
+             {"PARALLAX_OCCLUSION"}, true, true, true},
         };
         const std::pair<const char*, const char*> debugViews[] = {
             {"debug-normal", "DEBUG_NORMAL"},       {"debug-tangent", "DEBUG_TANGENT"},
@@ -31,6 +43,8 @@ const std::vector<ModeInfo>& modes() {
             {"debug-height", "DEBUG_HEIGHT"}};
         for (const auto& [name, define] : debugViews)
             t.push_back({name, "debug", "(debug view)", {define}, false, true, true, true});
+        t.push_back({"debug-parallax-shadow", "parallax", "(debug view) parallax occlusion's self-shadow, 1 = lit",
+                     {"PARALLAX_OCCLUSION", "DEBUG_PARALLAX_SHADOW"}, false, true, true, true});
         // Slide "Illumination models", the global half: "they all need a normal vector at the illumination point".
         ModeInfo raytrace{"raytrace", "raytrace", "Illumination models (global): ray tracing (Whitted 1980)", {},
                           true, true, true};
@@ -42,20 +56,23 @@ const std::vector<ModeInfo>& modes() {
         t.push_back(pathtrace);
         for (ModeInfo& m : t) // the shaders that call sampleTangentNormal or read normalMap (shaders/*.frag)
             m.samplesNormalMap = m.name == "normalmap-object" || m.name == "normalmap-tangent" ||
-                                 m.name == "debug-normalmap-texel" || m.traced;
+                                 m.name == "debug-normalmap-texel" || m.traced || isParallaxMode(m.name);
         return t;
     }();
     return table;
 }
 
 const std::vector<VariantInfo>& variants() {
-    const std::vector<std::string> perFragment = {"fragment", "bump", "normalmap-object", "normalmap-tangent"};
+    const std::vector<std::string> parallax = {"parallax", "parallax-steep", "parallax-occlusion"};
+    std::vector<std::string> perFragment = {"fragment", "bump", "normalmap-object", "normalmap-tangent"};
+    perFragment.insert(perFragment.end(), parallax.begin(), parallax.end());
     // The debug views that show a per-fragment normalised vector (or the raw normal-map texel) take the
     // same wrong ways as the lit modes, so their goldens have twins of their own kind.
     std::vector<std::string> unitVaryings = perFragment;
     unitVaryings.insert(unitVaryings.end(), {"debug-normal", "debug-tangent", "debug-bitangent"});
     const std::vector<std::string> normalMapped = {"normalmap-object", "normalmap-tangent", "debug-normalmap-texel"};
-    const std::vector<std::string> framed = {"bump", "normalmap-object", "normalmap-tangent"};
+    std::vector<std::string> framed = {"bump", "normalmap-object", "normalmap-tangent"};
+    framed.insert(framed.end(), parallax.begin(), parallax.end());
     const std::vector<std::string> traced = {"raytrace"};
     const std::vector<std::string> pathTraced = {"pathtrace"};
     static const std::vector<VariantInfo> table = {
@@ -77,6 +94,13 @@ const std::vector<VariantInfo>& variants() {
          "environment must not add it again (the white furnace turns 2)"},
         {"frozen-sequence", "VARIANT_FROZEN_SEQUENCE", pathTraced,
          "every sample needs its own random numbers: one sequence repeated per pixel does not converge"},
+        // Beyond the lecture: what each parallax paper added, taken away again.
+        {"no-offset-limit", "VARIANT_NO_OFFSET_LIMIT", {"parallax"},
+         "Welsh 2004: limit the offset to h V.xy (Kaneko's h V.xy / V.z runs away at grazing angles)"},
+        {"fixed-low-steps", "VARIANT_FIXED_LOW_STEPS", {"parallax-steep", "parallax-occlusion"},
+         "Tatarchuk 2006: layers grow as the view grazes (4 fixed layers leave a staircase)"},
+        {"no-self-shadow", "VARIANT_NO_SELF_SHADOW", {"parallax-occlusion", "debug-parallax-shadow"},
+         "Tatarchuk 2006: the height field shadows itself toward each light"},
     };
     return table;
 }

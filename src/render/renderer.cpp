@@ -24,7 +24,8 @@ gpu::VertexLayout meshVertexLayout() {
 constexpr uint32_t kMaxUniformSets = 64;
 } // namespace
 
-ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, float aspect) {
+ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, float aspect,
+                              const ParallaxSteps& steps) {
     ObjectUniforms u{};
     u.modelViewProjection = scene.camera.viewProjection(aspect) * object.model;
     u.lightPosition = glm::vec4(worldToModelPoint(object.model, scene.light.position), 1.0f);
@@ -39,6 +40,7 @@ ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, flo
     u.baseColor.a = object.alphaFactor;
     u.maps = glm::vec4(object.maps.normalScale, object.maps.heightStrength, object.alphaCutoff, float(flags));
     u.flatColor = glm::vec4(scene.flatColor, 1.0f);
+    u.parallax = glm::vec4(object.maps.heightScale, float(steps.min), float(steps.max), 0.0f);
     return u;
 }
 
@@ -245,7 +247,7 @@ void Renderer::recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCo
         if (item.pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = item.pipeline);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 1, 1, &item.material, 0,
                                 nullptr);
-        ObjectUniforms u = objectUniforms(scene, scene.objects[i], aspect);
+        ObjectUniforms u = objectUniforms(scene, scene.objects[i], aspect, settings.pomSteps);
         std::memcpy(bytes + i * uniformStride_, &u, sizeof u);
         uint32_t offset = uint32_t(i * uniformStride_);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &slot.set, 1, &offset);

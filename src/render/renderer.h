@@ -23,6 +23,13 @@
 
 namespace wrinkle::render {
 
+// The parallax modes' layer count (Tatarchuk 2006): `max` when the view grazes the surface, `min` head-on.
+struct ParallaxSteps {
+    int min = 8;
+    int max = 32;
+    bool operator==(const ParallaxSteps&) const = default;
+};
+
 struct DrawSettings {
     std::string mode = "fragment";
     Brdf brdf = Brdf::BlinnPhong;
@@ -31,6 +38,7 @@ struct DrawSettings {
     int samples = 16;         // pathtrace: paths per pixel
     bool progressive = false; // pathtrace: one sample a frame, summed until the view changes (the viewer)
     int seed = 0;             // pathtrace: another seed, another (deterministic) random sequence per pixel
+    ParallaxSteps pomSteps{};
     bool operator==(const DrawSettings&) const = default;
 };
 
@@ -43,7 +51,8 @@ struct GpuMesh {
 
 // Per-object uniforms for one draw: the light and the eye moved world -> model space with M^-1 on the CPU
 // (slide "Simple model — Per-object: Transform from WS to MS").
-ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, float aspect);
+ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, float aspect,
+                              const ParallaxSteps& steps = {});
 
 // How many frames may be in flight at once (the viewer's two): each has its own uniform slot.
 constexpr uint32_t kMaxFrameSlots = 2;

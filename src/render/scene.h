@@ -32,6 +32,9 @@ struct MaterialMaps {
     std::shared_ptr<const ImageF> height;    // channel 0 in [0, 1], white = high
     float normalScale = 1.0f;                // glTF: normalize((n * 2 - 1) * vec3(s, s, 1))
     float heightStrength = kDefaultHeightStrength; // height of white above black, in texels (height_to_normal.h)
+    // The parallax modes' height of white above black in scene units (--height-scale); 0: heightStrength
+    // texel widths of the height map, the height bump mapping and the baked normal map stand for.
+    float heightScale = 0.0f;
     bool clampToEdge = false;                // default: textures repeat
 };
 

@@ -15,6 +15,7 @@ using mat4 = glm::mat4;
 using ObjectUniforms = abi::ObjectUniforms;
 static_assert(offsetof(ObjectUniforms, lightPosition) == 64);
 static_assert(offsetof(ObjectUniforms, flatColor) == 64 + 7 * 16);
-static_assert(sizeof(ObjectUniforms) == 64 + 8 * 16, "std140 layout of ObjectUniforms changed");
+static_assert(offsetof(ObjectUniforms, parallax) == 64 + 8 * 16);
+static_assert(sizeof(ObjectUniforms) == 64 + 9 * 16, "std140 layout of ObjectUniforms changed");
 
 } // namespace wrinkle::render

@@ -145,6 +145,7 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
         if (overrides.height) object.maps.height = overrides.height;
         if (args.has("normal-scale")) object.maps.normalScale = overrides.normalScale;
         object.maps.heightStrength = overrides.heightStrength;
+        object.maps.heightScale = overrides.heightScale;
         scene.objects.push_back(std::move(object));
     }
     if (!gltf.rig->animations.empty()) scene.animations = animationsOf(gltf, !args.flag("unskinned-tangents"));

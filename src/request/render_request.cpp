@@ -4,10 +4,13 @@
 #include "request/scene_builder.h"
 #include "core/error.h"
 
+#include <stdexcept>
+
 namespace wrinkle::request {
 
 std::set<std::string> renderOptionNames() {
-    std::set<std::string> names{"mode", "brdf", "variant", "size", "msaa", "output", "bounces", "samples", "seed"};
+    std::set<std::string> names{"mode", "brdf", "variant", "size", "msaa", "output", "bounces", "samples", "seed",
+                                "pom-steps"};
     names.insert(sceneOptionNames().begin(), sceneOptionNames().end());
     names.insert(gpuOptionNames().begin(), gpuOptionNames().end());
     return names;
@@ -25,12 +28,16 @@ const char* renderOptionsHelp() {
   --mode NAME            flat, vertex, fragment (default), bump, normalmap-object, normalmap-tangent,
                          debug-normal, debug-tangent, debug-bitangent, debug-handedness, debug-uv,
                          debug-normalmap-texel, debug-height, raytrace (Whitted: shadows, mirror bounces),
-                         pathtrace (Monte Carlo global illumination)
+                         pathtrace (Monte Carlo global illumination); beyond the lecture: parallax,
+                         parallax-steep, parallax-occlusion, debug-parallax-shadow
   --brdf NAME            blinn-phong (default), cook-torrance
   --variant NAME         a wrong way the lecture warns about, to measure it: none (default),
                          normalize-per-vertex, no-fragment-normalize (fragment, bump, normalmap-*),
-                         srgb-normalmap (normalmap-*), flip-green, ignore-handedness (bump, normalmap-*),
-                         no-shadows, ignore-normalmap (raytrace), ambient-twice, frozen-sequence (pathtrace)
+                         srgb-normalmap (normalmap-*), flip-green, ignore-handedness (bump, normalmap-*,
+                         parallax-*), no-shadows, ignore-normalmap (raytrace), ambient-twice, frozen-sequence
+                         (pathtrace); no-offset-limit (parallax), fixed-low-steps (parallax-steep,
+                         parallax-occlusion), no-self-shadow (parallax-occlusion)
+  --pom-steps MIN,MAX    parallax-steep/-occlusion layers head-on and at grazing angles (default 8,32)
   --bounces N            raytrace: mirror bounces after the primary hit, 0-16 (default 2)
   --samples N            pathtrace: paths per pixel (default 16); the same N gives the same bytes
   --seed N               pathtrace: another seed, another random sequence per pixel (default 0)
@@ -39,6 +46,25 @@ const char* renderOptionsHelp() {
   --msaa N               1 (default) or 4 samples per pixel
   -o, --output FILE      the image to write
 )";
+}
+
+render::ParallaxSteps parallaxStepsFlag(const Args& args) {
+    render::ParallaxSteps steps;
+    auto text = args.get("pom-steps");
+    if (!text) return steps;
+    auto comma = text->find(',');
+    try {
+        std::size_t usedMin = 0, usedMax = 0;
+        if (comma == std::string::npos) throw std::invalid_argument("no comma");
+        steps.min = std::stoi(text->substr(0, comma), &usedMin);
+        steps.max = std::stoi(text->substr(comma + 1), &usedMax);
+        if (usedMin != comma || usedMax != text->size() - comma - 1) throw std::invalid_argument("trailing");
+    } catch (const std::logic_error&) {
+        throw UsageError("--pom-steps expects MIN,MAX (whole numbers), got '" + *text + "'");
+    }
+    if (steps.min < 1 || steps.max < steps.min || steps.max > 256)
+        throw UsageError("--pom-steps " + *text + ": need 1 <= MIN <= MAX <= 256");
+    return steps;
 }
 
 std::vector<std::string> expandShortOptions(std::vector<std::string> args) {
@@ -57,6 +83,7 @@ RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive, AssetCa
     settings.mode = args.getChoice("mode", "fragment", render::modeNames());
     settings.brdf = render::parseBrdf(args.getChoice("brdf", "blinn-phong", render::brdfNames()));
     settings.variant = args.getChoice("variant", "none", render::variantNames());
+    settings.pomSteps = parallaxStepsFlag(args);
     try {
         render::findVariant(settings.variant, settings.mode);
     } catch (const Error& e) {

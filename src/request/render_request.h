@@ -40,6 +40,9 @@ RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive = false,
 // The options whose value names a file (see sceneFileOptionNames).
 const std::vector<std::string>& renderFileOptionNames();
 
+// --pom-steps MIN,MAX, checked (UsageError naming the flag).
+render::ParallaxSteps parallaxStepsFlag(const Args& args);
+
 // "-o FILE" is "--output FILE".
 std::vector<std::string> expandShortOptions(std::vector<std::string> args);
 

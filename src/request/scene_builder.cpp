@@ -24,7 +24,7 @@ const std::vector<std::string>& sceneOptionNames() {
         "eye",       "target",       "fov",       "base-color",  "metallic",     "roughness",
         "specular",  "shininess",    "texture",   "texture-size", "albedo",      "height",
         "normal",    "normal-scale", "height-strength", "normal-convention", "camera", "missing-normals",
-        "tangents",  "animation",    "time"};
+        "tangents",  "animation",    "time",    "height-scale"};
     return names;
 }
 
@@ -81,6 +81,8 @@ textures (used by bump, normalmap-*, debug-* and, for the albedo, fragment):
   --normal-scale S       glTF normal scale: normalize((n*2-1) * (S, S, 1)) (default 1)
   --height-strength S    height of white above black in texels (default 4: the same quantity and default as
                          height2normal --height-strength, so bump mapping agrees with the map it bakes)
+  --height-scale H       the parallax modes' depth of black below white, in scene units (default 0: the
+                         --height-strength texels of the height map, the height the bump and normal modes see)
 )";
 }
 
@@ -166,6 +168,7 @@ render::MaterialMaps textureFileFlags(const Args& args, AssetCache& assets) {
     render::MaterialMaps maps;
     maps.normalScale = args.getFloat("normal-scale", 1.0f);
     maps.heightStrength = clampedFloat(args, "height-strength", kDefaultHeightStrength, 0.0f, 1e6f);
+    maps.heightScale = clampedFloat(args, "height-scale", 0.0f, 0.0f, 1e6f);
     if (auto file = args.get("albedo"))
         maps.baseColor = assets.get<Image8>("albedo:" + *file,
                                             [&] { return std::make_shared<Image8>(toRgba8(io::readImage8(*file))); });

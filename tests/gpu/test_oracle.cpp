@@ -15,6 +15,7 @@
 #include "core/spaces.h"
 #include "core/srgb.h"
 #include "gpu/gpu_fixture.h"
+#include "gpu/reference_view.h"
 #include "support/test_env.h"
 
 namespace wrinkle::test {
@@ -44,18 +45,7 @@ render::Scene oracleScene(std::shared_ptr<Mesh> mesh) {
     return scene;
 }
 
-ReferenceView referenceView(const render::Scene& scene, Brdf brdf) {
-    ReferenceView view;
-    view.camera = scene.camera;
-    view.width = kSize;
-    view.height = kSize;
-    view.light.position = scene.light.position;
-    view.light.radiance = scene.light.color * scene.light.intensity;
-    view.light.ambient = scene.ambient;
-    view.material = scene.objects[0].material;
-    view.brdf = brdf;
-    return view;
-}
+ReferenceView referenceView(const render::Scene& scene, Brdf brdf) { return referenceViewOf(scene, brdf, kSize); }
 
 } // namespace
 

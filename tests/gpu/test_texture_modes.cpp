@@ -107,6 +107,9 @@ TEST_F(TextureModes, EveryVariantDiffersMeasurablyFromTheCorrectMode) {
         {"srgb-normalmap", 40.0},        // measured 56.8-57.2
         {"flip-green", 13.0},            // measured 18.2-20.1
         {"ignore-handedness", 10.0},     // measured 14.6-17.1
+        {"no-offset-limit", 7.0},        // measured 10.6 (parallax)
+        {"fixed-low-steps", 1.4},        // measured 1.99 (parallax-occlusion: the secant step hides most) - 6.13
+        {"no-self-shadow", 6.0},         // measured 8.69
     };
     for (const auto& variant : render::variants()) {
         bool tracedOnly = std::all_of(variant.modes.begin(), variant.modes.end(),
