@@ -10,6 +10,7 @@
 #include "lib/frame.glsl"
 #include "lib/material.glsl"
 #include "lib/textured_fragment.glsl"
+#include "lib/tonemap.glsl"
 
 void main() {
     vec4 base = materialBaseColor(inUv);
@@ -23,9 +24,8 @@ void main() {
 #endif
     vec3 perturbed = N - bump.x * Pu - bump.y * Pv;
     vec3 Nb = faceForward(perFragmentNormalize(perturbed));
-    vec3 L = perFragmentNormalize(inToLight);
     vec3 V = perFragmentNormalize(inToEye);
     SurfaceParams s = objectSurface();
     s.baseColor = base.rgb;
-    outColor = vec4(shade(Nb, L, V, s, object.lightRadiance.rgb, object.ambient.rgb), 1.0);
+    outColor = vec4(displayColor(shadeLights(Nb, V, s, inPosition, inToLight)), 1.0);
 }

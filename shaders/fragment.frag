@@ -5,20 +5,22 @@
 #include "lib/object.glsl"
 #include "lib/frame.glsl"
 #include "lib/material.glsl"
+#include "lib/lights.glsl"
+#include "lib/tonemap.glsl"
 
 layout(location = 0) in vec3 inNormal;
-layout(location = 1) in vec3 inToLight;
+layout(location = 1) in vec3 inPosition; // model space
 layout(location = 2) in vec3 inToEye;
 layout(location = 3) in vec2 inUv;
+layout(location = 4) in vec3 inToLight[WRINKLE_LIGHT_COUNT]; // model space, one per light
 layout(location = 0) out vec4 outColor;
 
 void main() {
     vec4 base = materialBaseColor(inUv);
     applyAlphaMask(base.a);
     vec3 N = faceForward(perFragmentNormalize(inNormal));
-    vec3 L = perFragmentNormalize(inToLight);
     vec3 V = perFragmentNormalize(inToEye);
     SurfaceParams s = objectSurface();
     s.baseColor = base.rgb;
-    outColor = vec4(shade(N, L, V, s, object.lightRadiance.rgb, object.ambient.rgb), 1.0);
+    outColor = vec4(displayColor(shadeLights(N, V, s, inPosition, inToLight)), 1.0);
 }

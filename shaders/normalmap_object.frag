@@ -7,6 +7,7 @@
 #include "lib/frame.glsl"
 #include "lib/material.glsl"
 #include "lib/textured_fragment.glsl"
+#include "lib/tonemap.glsl"
 
 void main() {
     vec4 base = materialBaseColor(inUv);
@@ -15,9 +16,8 @@ void main() {
     mat3 tbn = mat3(perFragmentNormalize(inTangent), perFragmentNormalize(inBitangent),
                     perFragmentNormalize(inNormal));
     vec3 N = faceForward(perFragmentNormalize(tbn * n));
-    vec3 L = perFragmentNormalize(inToLight);
     vec3 V = perFragmentNormalize(inToEye);
     SurfaceParams s = objectSurface();
     s.baseColor = base.rgb;
-    outColor = vec4(shade(N, L, V, s, object.lightRadiance.rgb, object.ambient.rgb), 1.0);
+    outColor = vec4(displayColor(shadeLights(N, V, s, inPosition, inToLight)), 1.0);
 }

@@ -6,15 +6,19 @@
 #include "lib/vertex_input.glsl"
 #include "lib/uniforms.h"
 #include "lib/frame.glsl"
+#include "lib/lights.glsl"
 
-layout(location = 0) out vec3 outToLight; // tangent space
+layout(location = 0) out vec3 outPosition; // model space: the lights' fall-off per fragment
 layout(location = 1) out vec3 outToEye;   // tangent space
 layout(location = 2) out vec2 outUv;
+layout(location = 3) out vec3 outToLight[WRINKLE_LIGHT_COUNT]; // tangent space, one per light
 
 void main() {
     Frame f = makeFrame(inNormal, inTangent);
     mat3 objectToTangent = transpose(mat3(f.T, f.B, f.N));
-    outToLight = perVertexVector(objectToTangent * (object.lightPosition.xyz - inPosition));
+    outPosition = inPosition;
+    for (int i = 0; i < WRINKLE_LIGHT_COUNT; ++i)
+        outToLight[i] = perVertexVector(objectToTangent * modelToLight(i, inPosition));
     outToEye = perVertexVector(objectToTangent * (object.eyePosition.xyz - inPosition));
     outUv = inUv;
     gl_Position = object.modelViewProjection * vec4(inPosition, 1.0);

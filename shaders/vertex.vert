@@ -4,13 +4,18 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lib/vertex_input.glsl"
 #include "lib/object.glsl"
+#include "lib/lights.glsl"
 
 layout(location = 0) out vec3 outColor;
 
 void main() {
     vec3 N = normalize(inNormal);
-    vec3 L = normalize(object.lightPosition.xyz - inPosition);
     vec3 V = normalize(object.eyePosition.xyz - inPosition);
-    outColor = shadeObject(N, L, V);
+    // Every light per vertex, its fall-off and cone included: the slide's "fast but inaccurate".
+    vec3 colour = object.ambient.rgb * object.baseColor.rgb;
+    for (int i = 0; i < WRINKLE_LIGHT_COUNT; ++i)
+        colour += shade(N, normalize(modelToLight(i, inPosition)), V, objectSurface(), lightRadianceAt(i, inPosition),
+                        vec3(0.0));
+    outColor = colour;
     gl_Position = object.modelViewProjection * vec4(inPosition, 1.0);
 }

@@ -6,18 +6,21 @@
 #include "vertex_input.glsl"
 #include "uniforms.h"
 #include "frame.glsl"
+#include "lights.glsl"
 
-layout(location = 0) out vec3 outToLight;
+layout(location = 0) out vec3 outPosition; // model space: the lights' fall-off per fragment
 layout(location = 1) out vec3 outToEye;
 layout(location = 2) out vec2 outUv;
 layout(location = 3) out vec3 outTangent;
 layout(location = 4) out vec3 outBitangent;
 layout(location = 5) out vec3 outNormal;
 layout(location = 6) out float outHandedness;
+layout(location = 7) out vec3 outToLight[WRINKLE_LIGHT_COUNT];
 
 void emitObjectSpaceVertex() {
     Frame f = makeFrame(inNormal, inTangent);
-    outToLight = perVertexVector(object.lightPosition.xyz - inPosition);
+    outPosition = inPosition;
+    for (int i = 0; i < WRINKLE_LIGHT_COUNT; ++i) outToLight[i] = perVertexVector(modelToLight(i, inPosition));
     outToEye = perVertexVector(object.eyePosition.xyz - inPosition);
     outUv = inUv;
     outTangent = f.T;

@@ -12,6 +12,14 @@
 #define WRINKLE_BLOCK_END(instance) instance;
 #endif
 
+// The most lights one draw is lit by (KHR_lights_punctual scenes; core/punctual_light.h kMaxLights).
+#define WRINKLE_MAX_LIGHTS 8
+// Light types, as core/punctual_light.h LightType.
+#define WRINKLE_LIGHT_POINT 0
+#define WRINKLE_LIGHT_SPOT 1
+#define WRINKLE_LIGHT_DIRECTIONAL 2
+#define WRINKLE_LIGHT_LECTURE 3
+
 // Per draw (one object): bound with a dynamic offset at set 0, binding 0.
 WRINKLE_BLOCK(ObjectUniforms, 0, 0) {
     mat4 modelViewProjection; // model -> Vulkan clip
@@ -24,6 +32,13 @@ WRINKLE_BLOCK(ObjectUniforms, 0, 0) {
     vec4 maps;                // x: normal scale (glTF), y: height strength, z: alpha cutoff, w: flags
     vec4 flatColor;           // rgb: the `flat` mode's constant colour (linear)
     vec4 parallax;            // x: height scale in scene units (0: --height-strength texels), y, z: min, max steps
+    vec4 display;             // x: exposure scale 2^EV; y: world units per model unit (the node's uniform scale)
+    // The lights (lib/lights.glsl; the first WRINKLE_LIGHT_COUNT are used), moved world -> model space on the
+    // CPU like lightPosition above, which repeats light 0 for single-light code.
+    vec4 lightPositions[WRINKLE_MAX_LIGHTS]; // xyz: position (point, spot, lecture) or unit vector toward it (directional)
+    vec4 lightRadiances[WRINKLE_MAX_LIGHTS]; // rgb: colour x intensity (cd, lux or radiance); w: WRINKLE_LIGHT_* type
+    vec4 lightSpots[WRINKLE_MAX_LIGHTS];     // xyz: unit spot direction (where the light travels); w: range, world units (0: none)
+    vec4 lightCones[WRINKLE_MAX_LIGHTS];     // x: spot scale 1 / (cos inner - cos outer), y: offset -cos(outer) * scale
 }
 WRINKLE_BLOCK_END(object)
 

@@ -1,6 +1,7 @@
 // `wrinkle bench`: GPU time per frame of each mode after warm-up (lavapipe JITs shaders on first draw),
 // median / p10 / p90, and the ratio to `flat` measured in the same run — the lecture's cost claims.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -35,6 +36,9 @@ Prints median, p10 and p90 milliseconds per frame and the ratio of each median t
   --frames N             timed frames per mode (default 200)
   --warmup N             untimed frames per mode first (default 10)
   --bounces N, --samples N   raytrace's mirror bounces, pathtrace's paths per pixel (per frame)
+  --light-counts A,B,... also time each lit mode under A, B, ... punctual lights (1..8: point, spot and
+                         directional lights in turn around the scene, KHR_lights_punctual units), interleaved
+                         with the scene's own lighting in the same run
   --json FILE            also write the results as JSON
   --pom-steps MIN,MAX    the parallax modes' layers (default 8,32); e.g. --modes parallax,parallax-steep,
                          parallax-occlusion times the family against flat
@@ -45,6 +49,7 @@ shadow and bounce rays, core/ray_tracer.h), over the GPU's median frame time.
 
 struct Result {
     std::string mode, brdf;
+    int lights = 0; // 0: the scene's own lighting
     double median = 0, p10 = 0, p90 = 0;
     uint64_t fragments = 0;
     uint64_t rays = 0; // raytrace: per frame
@@ -78,6 +83,40 @@ std::vector<std::string> splitList(const std::string& text) {
         if (!item.empty()) out.push_back(item);
     return out;
 }
+// Warm-up frames, then `frames` timed ones: r's median, p10, p90 and fragment count.
+void timeDraws(render::Renderer& renderer, gpu::RenderTarget& target, gpu::GpuTimer& timer, const render::Scene& scene,
+               const render::DrawSettings& settings, int warmup, int frames, bool progress, Result& r) {
+    for (int i = 0; i < warmup; ++i) renderer.drawFrame(target, scene, settings, nullptr, false);
+    std::vector<double> times;
+    for (int i = 0; i < frames; ++i) {
+        renderer.drawFrame(target, scene, settings, &timer, false);
+        times.push_back(timer.milliseconds());
+        if (progress && (i % 10 == 0 || i + 1 == frames))
+            std::fprintf(stderr, "\r%-20s %-14s %5d/%d", r.mode.c_str(), r.brdf.c_str(), i + 1, frames);
+    }
+    r.median = percentile(times, 0.5);
+    r.p10 = percentile(times, 0.1);
+    r.p90 = percentile(times, 0.9);
+    r.fragments = timer.fragmentInvocations().value_or(0);
+}
+
+// `count` lights on a ring around the scene, each type in turn, bright enough to see at the default view.
+std::vector<PunctualLight> benchLights(int count) {
+    std::vector<PunctualLight> lights;
+    for (int i = 0; i < count; ++i) {
+        const float a = 6.2831853f * float(i) / 8.0f;
+        PunctualLight l;
+        l.type = i % 3 == 0 ? LightType::Point : i % 3 == 1 ? LightType::Spot : LightType::Directional;
+        l.position = {3.0f * std::cos(a), 2.5f, 3.0f * std::sin(a) + 1.0f};
+        l.direction = glm::normalize(-l.position);
+        l.intensity = l.type == LightType::Directional ? 1.0f : 12.0f;
+        l.outerConeAngle = 0.6f;
+        l.innerConeAngle = 0.3f;
+        l.range = 20.0f;
+        lights.push_back(l);
+    }
+    return lights;
+}
 } // namespace
 
 int runBench(const std::vector<std::string>& argv) {
@@ -87,7 +126,7 @@ int runBench(const std::vector<std::string>& argv) {
             return 0;
         }
     std::set<std::string> options = renderOptionNames();
-    options.insert({"modes", "frames", "warmup", "json"});
+    options.insert({"modes", "frames", "warmup", "json", "light-counts"});
     Args args(argv, renderSwitchNames(), options);
     std::vector<std::string> modes =
         splitList(args.get("modes", "flat,vertex,fragment,bump,normalmap-object,normalmap-tangent"));
@@ -105,6 +144,17 @@ int runBench(const std::vector<std::string>& argv) {
     int frames = args.getInt("frames", 200, 1, 1000000);
     int warmup = args.getInt("warmup", 10, 0, 100000);
     render::Scene scene = buildScene(args, SceneReads{}, float(size.x) / float(size.y));
+    std::vector<int> lightCounts{0};
+    for (const auto& item : splitList(args.get("light-counts", ""))) {
+        int n = 0;
+        try {
+            n = std::stoi(item);
+        } catch (const std::exception&) {
+        }
+        if (n < 1 || n > kMaxLights) throw UsageError("--light-counts: each count must be 1.." + std::to_string(kMaxLights));
+        lightCounts.push_back(n);
+    }
+    const std::vector<PunctualLight> ownLights = scene.lights;
 
     auto session = openRenderSession(args);
     gpu::RenderTarget& target = session->target({uint32_t(size.x), uint32_t(size.y), gpu::ColorEncoding::Srgb8,
@@ -129,21 +179,14 @@ int runBench(const std::vector<std::string>& argv) {
             if (v != nullptr) settings.variant = variant;
             settings.bounces = args.getInt("bounces", 2, 0, 16);
             settings.samples = args.getInt("samples", 16, 1, 1 << 16);
-            for (int i = 0; i < warmup; ++i) session->renderer().drawFrame(target, scene, settings, nullptr, false);
-            std::vector<double> times;
-            Result r{mode, render::findMode(mode).lit ? brdfName : "-"};
-            for (int i = 0; i < frames; ++i) {
-                session->renderer().drawFrame(target, scene, settings, &timer, false);
-                times.push_back(timer.milliseconds());
-                if (progress && (i % 10 == 0 || i + 1 == frames))
-                    std::fprintf(stderr, "\r%-20s %-14s %5d/%d", mode.c_str(), r.brdf.c_str(), i + 1, frames);
+            for (int lights : lightCounts) {
+                if (lights > 0 && !render::findMode(mode).lit) continue;
+                scene.lights = lights > 0 ? benchLights(lights) : ownLights;
+                Result r{mode, render::findMode(mode).lit ? brdfName : "-", lights};
+                timeDraws(session->renderer(), target, timer, scene, settings, warmup, frames, progress, r);
+                r.rays = raysPerFrame(scene, settings, size);
+                results.push_back(r);
             }
-            r.median = percentile(times, 0.5);
-            r.p10 = percentile(times, 0.1);
-            r.p90 = percentile(times, 0.9);
-            r.fragments = timer.fragmentInvocations().value_or(0);
-            r.rays = raysPerFrame(scene, settings, size);
-            results.push_back(r);
         }
     }
     if (progress) std::fprintf(stderr, "\r%60s\r", "");
@@ -151,11 +194,12 @@ int runBench(const std::vector<std::string>& argv) {
     double floor = results.front().median;
     std::printf("wrinkle bench: %dx%d, %zu triangles, %d frames after %d warm-up, on %s\n", size.x, size.y, triangles,
                 frames, warmup, session->deviceName().c_str());
-    std::printf("%-20s %-14s %10s %10s %10s %9s %12s %10s\n", "mode", "brdf", "median ms", "p10 ms", "p90 ms",
-                "vs flat", "fragments", "Mrays/s");
+    std::printf("%-20s %-14s %6s %10s %10s %10s %9s %12s %10s\n", "mode", "brdf", "lights", "median ms", "p10 ms",
+                "p90 ms", "vs flat", "fragments", "Mrays/s");
     for (const auto& r : results) {
-        std::printf("%-20s %-14s %10.3f %10.3f %10.3f %8.2fx %12llu", r.mode.c_str(), r.brdf.c_str(), r.median, r.p10,
-                    r.p90, r.median / floor, (unsigned long long)r.fragments);
+        std::printf("%-20s %-14s %6s %10.3f %10.3f %10.3f %8.2fx %12llu", r.mode.c_str(), r.brdf.c_str(),
+                    r.lights > 0 ? std::to_string(r.lights).c_str() : "scene", r.median, r.p10, r.p90, r.median / floor,
+                    (unsigned long long)r.fragments);
         if (r.rays != 0) std::printf(" %10.2f", double(r.rays) / (r.median * 1e-3) / 1e6);
         std::printf("\n");
     }
@@ -168,9 +212,9 @@ int runBench(const std::vector<std::string>& argv) {
         for (std::size_t i = 0; i < results.size(); ++i) {
             const auto& r = results[i];
             json << (i ? ", " : "") << "{\"mode\": \"" << r.mode << "\", \"brdf\": \"" << r.brdf
-                 << "\", \"median_ms\": " << r.median << ", \"p10_ms\": " << r.p10 << ", \"p90_ms\": " << r.p90
-                 << ", \"ratio_to_flat\": " << r.median / floor << ", \"fragments\": " << r.fragments
-                 << ", \"rays_per_frame\": " << r.rays << "}";
+                 << "\", \"lights\": " << r.lights << ", \"median_ms\": " << r.median << ", \"p10_ms\": " << r.p10
+                 << ", \"p90_ms\": " << r.p90 << ", \"ratio_to_flat\": " << r.median / floor
+                 << ", \"fragments\": " << r.fragments << ", \"rays_per_frame\": " << r.rays << "}";
         }
         json << "]}\n";
         io::TemporaryFile file(*path);

@@ -37,12 +37,18 @@ ImageF renderModelSpace(const ReferenceView& view, const glm::mat4& model, Inter
             glm::vec3 direction = glm::normalize(transformDirection(toModel, world.direction));
             SurfaceHit s = intersect(eye, direction);
             glm::vec3 colour = kBackgroundColor;
-            if (s.hit) {
+            if (s.hit && view.lights.empty()) {
                 glm::vec3 l = glm::normalize(light - s.position);
                 glm::vec3 v = glm::normalize(eye - s.position);
                 LightSample lit{sample.radiance * s.lightVisibility, sample.ambient};
-                colour = shade(view.brdf, view.material, lit, s.normal, l, v);
+                colour = toneMap(view.tonemap, view.exposureEv, shade(view.brdf, view.material, lit, s.normal, l, v));
                 if (visibility != nullptr) visibility->at(x, y) = s.lightVisibility;
+            } else if (s.hit) { // world space: a second way to the GPU's model-space lights
+                glm::vec3 p = transformPoint(model, s.position);
+                glm::vec3 n = glm::normalize(transformDirection(model, s.normal)); // rigid, uniform scale
+                glm::vec3 v = glm::normalize(view.camera.eye - p);
+                colour = toneMap(view.tonemap, view.exposureEv,
+                                 shadeLights(view.brdf, view.material, view.lights, view.light.ambient, p, n, v));
             }
             for (int c = 0; c < 3; ++c) image.at(x, y, c) = colour[c];
             image.at(x, y, 3) = s.hit ? 1.0f : 0.0f;

@@ -8,6 +8,8 @@
 #include "core/brdf.h"
 #include "core/camera.h"
 #include "core/image.h"
+#include "core/punctual_light.h"
+#include "core/tonemap.h"
 
 #include <functional>
 #include <glm/glm.hpp>
@@ -26,6 +28,11 @@ struct ReferenceView {
     int width = 256;
     int height = 256;
     PointLight light;
+    // Punctual lights (world space): when any are given they light the view instead of `light` (whose
+    // ambient stays), each shaded in world space at the hit point with punctual_light.h's attenuation.
+    std::vector<PunctualLight> lights;
+    Tonemap tonemap = Tonemap::None; // applied to the lit colour after 2^exposureEv, not to the background
+    float exposureEv = 0.0f;
     Material material;
     Brdf brdf = Brdf::BlinnPhong;
 };

@@ -5,6 +5,7 @@
 #include <exception>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,12 @@ std::vector<GltfMaterial> convertMaterials(const Source& source, const tinygltf:
 // tangents` calls the two itself so that it can write the same document back without reading it twice.
 GltfScene sceneFromDocument(const Source& source, const tinygltf::Model& model, const GltfLoadOptions& options,
                             std::vector<std::string> warnings);
+
+// gltf_lights.cpp: the KHR_lights_punctual light `node` holds, placed by its world transform; nullopt when it
+// holds none or the light is unusable (a warning says why).
+std::optional<PunctualLight> placeLight(const tinygltf::Model& model, const tinygltf::Node& node,
+                                        const glm::mat4& world, const std::string& what,
+                                        std::vector<std::string>& warnings);
 
 // Throws unless every value is finite: node transforms, factors and camera parameters.
 void requireFinite(const Source& source, const std::vector<double>& values, const std::string& what);

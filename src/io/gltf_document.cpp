@@ -136,7 +136,8 @@ void checkVersionAndExtensions(const Source& source, const tinygltf::Model& mode
     const std::string& minVersion = model.asset.minVersion;
     if (!minVersion.empty() && minVersion != "2.0")
         source.fail("asset.minVersion is '" + minVersion + "': wrinkle reads glTF 2.0");
-    static const std::set<std::string> supported = {"KHR_mesh_quantization"};
+    // Only extensions that change what is drawn need be known to draw a file: these wrinkle reads.
+    static const std::set<std::string> supported = {"KHR_mesh_quantization", "KHR_lights_punctual"};
     for (const auto& extension : model.extensionsRequired)
         if (!supported.count(extension))
             source.fail("requires the extension " + extension + ", which wrinkle does not support");

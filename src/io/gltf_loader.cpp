@@ -104,6 +104,7 @@ class SceneWalker {
                                                  "camera " + std::to_string(n.camera)));
             scene_.cameras.back().node = node;
         }
+        if (auto light = gltf::placeLight(model_, n, world, what, scene_.warnings)) scene_.lights.push_back(*light);
         onPath_[std::size_t(node)] = true;
         for (int child : n.children) walk(child, world, depth + 1);
         onPath_[std::size_t(node)] = false;
@@ -118,7 +119,8 @@ class SceneWalker {
             scene_.warnings.push_back(what + ": its transform is singular (a zero scale); not drawn");
             return;
         }
-        if (!skinned && !isRigidWithUniformScale(world, 1e-3f) && warnedNonUniform_.insert(what).second)
+        if (!skinned && !options_.exactNonRigidNodes && !isRigidWithUniformScale(world, 1e-3f) &&
+            warnedNonUniform_.insert(what).second)
             scene_.warnings.push_back(what + ": non-uniform scale or shear; model-space lighting is approximate");
         const auto& primitives = model_.meshes[std::size_t(mesh)].primitives;
         for (std::size_t p = 0; p < primitives.size(); ++p) {
@@ -255,6 +257,7 @@ GltfScene gltf::sceneFromDocument(const Source& source, const tinygltf::Model& m
     gltf::ImageCache images(source, model);
     scene.materials = gltf::convertMaterials(source, model, drawn, options, images, scene.warnings);
 
+    scene.exactNonRigidNodes = options.exactNonRigidNodes;
     poseGltfScene(scene, chosenAnimation(scene, options), options.time.value_or(0.0f), options.deformTangents);
     return scene;
 }

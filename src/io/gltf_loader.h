@@ -16,6 +16,7 @@
 
 #include "core/image.h"
 #include "core/mesh.h"
+#include "core/punctual_light.h"
 #include "core/tangent_frames.h"
 #include "io/gltf_rig.h"
 #include "io/image_io.h"
@@ -58,6 +59,10 @@ struct GltfLoadOptions {
     // false: skinned tangents stay in the bind pose (the classic bug, kept as a wrong-way variant for tests
     // and demonstrations: a bent normal-mapped surface is then lit from the wrong side).
     bool deformTangents = true;
+    // true: a node whose transform is not rigid with uniform scale (non-uniform scale, shear) has its
+    // primitives moved into world space at load (core/world_space_mesh.h) and drawn with an identity model
+    // matrix, which lights them exactly. false: the lecture's model-space path, approximate there (warned).
+    bool exactNonRigidNodes = true;
     GltfLimits limits;
 };
 
@@ -110,12 +115,14 @@ struct GltfCamera {
 
 struct GltfDraw {
     int primitive = 0;     // index into GltfScene::primitives
-    glm::mat4 model{1.0f}; // model -> world, the product of the node path
+    glm::mat4 model{1.0f}; // model -> world, the product of the node path (identity once moved to world space)
     bool mirrored = false; // det(model) < 0: draw GltfPrimitive::mirrorMesh
     int node = -1;         // the node that places it (-1: a file without nodes)
     // Set when the primitive is skinned or morphed: the posed mesh to draw instead (winding already reversed
     // when mirrored). A skinned mesh is posed in world space and drawn with model = identity (§3.7.3.3: the
-    // skinned node's own transform is ignored), so its lighting is exact under any joint transform.
+    // skinned node's own transform is ignored), so its lighting is exact under any joint transform. Also set
+    // for a node that is not rigid with uniform scale (GltfScene::exactNonRigidNodes): its mesh moved to world
+    // space by the node's matrix (core/world_space_mesh.h), model = identity, for the same reason.
     std::shared_ptr<const Mesh> posed;
 };
 
@@ -125,9 +132,11 @@ struct GltfScene {
     std::vector<GltfMaterial> materials;
     std::vector<GltfDraw> draws;
     std::vector<GltfCamera> cameras; // camera nodes of the scene, in node-tree order
+    std::vector<PunctualLight> lights; // KHR_lights_punctual lights placed by the scene's nodes, world space
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; // world space, over all draws (zero when there are none)
     std::vector<std::string> warnings;          // one line each, without the file name
     std::shared_ptr<const GltfRig> rig;         // nodes, skins and animations, for posing again
+    bool exactNonRigidNodes = true;             // GltfLoadOptions::exactNonRigidNodes, for posing again
     int animation = -1;                         // the pose drawn: animation index (-1: rest) and time
     float time = 0.0f;
 };

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/spaces.h"
+#include "core/world_space_mesh.h"
 #include "io/gltf_convert.h"
 
 namespace wrinkle::io {
@@ -68,6 +69,17 @@ bool poseDraw(const GltfScene& scene, GltfDraw& draw, const std::vector<NodePose
                             : glm::determinant(glm::mat3(draw.model)) < 0.0f;
     draw.posed = std::make_shared<const Mesh>(draw.mirrored ? gltf::reversedWinding(mesh) : std::move(mesh));
     return skinned;
+}
+
+// The exact path for a node model space cannot light (non-uniform scale, shear): its mesh moved to world
+// space once per pose (core/world_space_mesh.h, the winding reversed there when the node mirrors), drawn
+// with model = identity, as skinned meshes are.
+void moveToWorldSpace(const GltfScene& scene, GltfDraw& draw) {
+    Mesh mesh = draw.posed ? *draw.posed : *scene.primitives[std::size_t(draw.primitive)].mesh;
+    if (draw.posed && draw.mirrored) mesh = gltf::reversedWinding(mesh); // back to the file's own winding
+    draw.posed = std::make_shared<const Mesh>(meshInWorldSpace(mesh, draw.model));
+    draw.model = glm::mat4(1.0f);
+    draw.mirrored = false;
 }
 
 void placeCameras(GltfScene& scene, const std::vector<glm::mat4>& world) {
@@ -135,12 +147,16 @@ void poseGltfScene(GltfScene& scene, int animation, float time, bool deformTange
         std::vector<glm::mat4> world = worldMatrices(rig, poses);
         for (GltfDraw& draw : scene.draws) {
             if (draw.node < 0) continue;
+            bool inWorldSpace = false;
             if (scene.primitives[std::size_t(draw.primitive)].deformation)
-                poseDraw(scene, draw, poses, world, deformTangents);
+                inWorldSpace = poseDraw(scene, draw, poses, world, deformTangents);
             else {
                 draw.model = world[std::size_t(draw.node)];
                 draw.mirrored = glm::determinant(glm::mat3(draw.model)) < 0.0f;
+                draw.posed = nullptr; // a world-space copy of an earlier pose
             }
+            if (!inWorldSpace && scene.exactNonRigidNodes && !isRigidWithUniformScale(draw.model, 1e-3f))
+                moveToWorldSpace(scene, draw);
         }
         placeCameras(scene, world);
     } catch (const Error& e) {

@@ -254,6 +254,7 @@ TangentRewriteReport writeGltfWithTangents(const fs::path& input, const fs::path
     GltfLoadOptions options;
     options.regenerateTangents = true;
     options.decodeTextures = false;
+    options.exactNonRigidNodes = false; // the file's own primitives, in their own space, are written back
     Source source{input, options.limits};
     std::vector<std::string> warnings;
     tinygltf::Model model = gltf::readDocument(source, warnings);

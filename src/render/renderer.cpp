@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -23,26 +24,6 @@ gpu::VertexLayout meshVertexLayout() {
 
 constexpr uint32_t kMaxUniformSets = 64;
 } // namespace
-
-ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, float aspect,
-                              const ParallaxSteps& steps) {
-    ObjectUniforms u{};
-    u.modelViewProjection = scene.camera.viewProjection(aspect) * object.model;
-    u.lightPosition = glm::vec4(worldToModelPoint(object.model, scene.light.position), 1.0f);
-    u.eyePosition = glm::vec4(worldToModelPoint(object.model, scene.camera.eye), 1.0f);
-    u.lightRadiance = glm::vec4(scene.light.color * scene.light.intensity, 0.0f);
-    u.ambient = glm::vec4(scene.ambient, 0.0f);
-    const Material& m = object.material;
-    u.baseColor = glm::vec4(m.baseColor, 1.0f);
-    u.surface = glm::vec4(m.metallic, m.roughness, m.specular, m.shininess);
-    int flags = (object.doubleSided ? WRINKLE_FLAG_DOUBLE_SIDED : 0) |
-                (object.alphaMask ? WRINKLE_FLAG_ALPHA_MASK : 0);
-    u.baseColor.a = object.alphaFactor;
-    u.maps = glm::vec4(object.maps.normalScale, object.maps.heightStrength, object.alphaCutoff, float(flags));
-    u.flatColor = glm::vec4(scene.flatColor, 1.0f);
-    u.parallax = glm::vec4(object.maps.heightScale, float(steps.min), float(steps.max), 0.0f);
-    return u;
-}
 
 Renderer::Renderer(const gpu::Context& context, gpu::ShaderCompiler& compiler, VkPipelineCache cache)
     : context_(context), compiler_(compiler), pipelineCache_(cache), materials_(context) {
@@ -71,13 +52,18 @@ Renderer::Renderer(const gpu::Context& context, gpu::ShaderCompiler& compiler, V
 Renderer::~Renderer() { vkDeviceWaitIdle(context_.device()); }
 
 gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
-    const auto& [modeName, brdf, variantName, colorFormat, samples, doubleSided, baseTexture] = key;
+    const auto& [modeName, brdf, variantName, colorFormat, samples, doubleSided, baseTexture, lightCount, tonemap] =
+        key;
     const ModeInfo& mode = findMode(modeName);
     const VariantInfo* variant = findVariant(variantName, modeName);
     auto defines = shaderDefines(mode, Brdf(brdf), variant);
     // A define, not a uniform flag: llvmpipe runs both sides of a branch, so a flag-guarded texture read
     // cost every untextured fragment a sample (fragment mode with --texture none: 2.6x flat, now 2.1x).
     if (baseTexture) defines.emplace_back("HAS_BASE_TEXTURE");
+    // Defines too: a one-light scene interpolates and sums one light, as before lights were counted.
+    defines.emplace_back("WRINKLE_LIGHT_COUNT=" + std::to_string(lightCount));
+    if (Tonemap(tonemap) == Tonemap::KhrPbrNeutral) defines.emplace_back("TONEMAP_KHR_PBR_NEUTRAL");
+    if (Tonemap(tonemap) == Tonemap::Aces) defines.emplace_back("TONEMAP_ACES");
     // Debug views write exact bytes; on a linear target they must not undo an sRGB encode.
     if (colorFormat != VK_FORMAT_R8G8B8A8_SRGB && colorFormat != VK_FORMAT_B8G8R8A8_SRGB)
         defines.emplace_back("LINEAR_TARGET");
@@ -97,10 +83,23 @@ gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
     return gpu::createGraphicsPipeline(context_, desc);
 }
 
+DrawSettings settingsFor(const DrawSettings& settings, const SceneObject& object) {
+    if (!findMode(settings.mode).needsUvs || object.mesh->hasUvs) return settings;
+    DrawSettings fallback = settings; // per-fragment lighting with the geometric normal: needs no uvs
+    fallback.mode = kFallbackMode;
+    const VariantInfo* variant = findVariant(settings.variant, settings.mode);
+    if (variant && std::find(variant->modes.begin(), variant->modes.end(), kFallbackMode) == variant->modes.end())
+        fallback.variant = "none";
+    return fallback;
+}
+
 Renderer::PipelineKey Renderer::pipelineKey(const DrawSettings& settings, VkFormat colorFormat,
-                                            VkSampleCountFlagBits samples, const SceneObject& object) {
-    return {settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples),
-            object.doubleSided, object.maps.baseColor != nullptr};
+                                            VkSampleCountFlagBits samples, const Scene& scene,
+                                            const SceneObject& object) {
+    const DrawSettings drawn = settingsFor(settings, object);
+    return {drawn.mode,         int(drawn.brdf),            drawn.variant,
+            int(colorFormat),   int(samples),               object.doubleSided,
+            object.maps.baseColor != nullptr, int(drawnLights(scene).size()), int(scene.tonemap)};
 }
 
 VkPipeline Renderer::pipeline(const PipelineKey& key) {
@@ -133,7 +132,7 @@ void Renderer::preparePipeline(const DrawSettings& settings, VkFormat colorForma
     if (findMode(settings.mode).traced) return tracePass().preparePipelines(settings, colorFormat, samples);
     for (bool baseTexture : {false, true})
         pipeline({settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples), false,
-                  baseTexture});
+                  baseTexture, 1, int(Tonemap::None)});
 }
 
 void Renderer::prepare(const Scene& scene, const DrawSettings& settings, VkFormat colorFormat,
@@ -141,7 +140,8 @@ void Renderer::prepare(const Scene& scene, const DrawSettings& settings, VkForma
     const ModeInfo& mode = findMode(settings.mode);
     const VariantInfo* variant = findVariant(settings.variant, settings.mode);
     for (const SceneObject& object : scene.objects) {
-        if (mode.needsUvs && !object.mesh->hasUvs)
+        // The raster modes draw a mesh without uvs in the fallback mode (settingsFor); the tracer has none.
+        if (mode.traced && mode.needsUvs && !object.mesh->hasUvs)
             throw Error("mode " + mode.name + " needs texture coordinates, and a mesh of this scene has none");
         if (object.mesh->indices.empty() || object.mesh->vertices.empty()) throw Error("cannot draw an empty mesh");
     }
@@ -149,7 +149,8 @@ void Renderer::prepare(const Scene& scene, const DrawSettings& settings, VkForma
     if (mode.traced)
         tracePass().preparePipelines(settings, colorFormat, samples);
     else
-        for (const SceneObject& object : scene.objects) pipeline(pipelineKey(settings, colorFormat, samples, object));
+        for (const SceneObject& object : scene.objects)
+            pipeline(pipelineKey(settings, colorFormat, samples, scene, object));
     timings::Scope timed("upload");
     gpu::UploadBatch uploads(context_);
     try {
@@ -220,7 +221,7 @@ std::vector<Renderer::DrawItem> Renderer::preparedDraws(const Scene& scene, cons
     const VariantInfo* variant = findVariant(settings.variant, settings.mode);
     std::vector<DrawItem> items;
     for (const SceneObject& object : scene.objects) {
-        auto pipe = pipelines_.find(pipelineKey(settings, colorFormat, samples, object));
+        auto pipe = pipelines_.find(pipelineKey(settings, colorFormat, samples, scene, object));
         auto mesh = meshes_.find(object.mesh.get());
         VkDescriptorSet material = materials_.preparedSet(object.maps, variant && variant->normalMapAsSrgb);
         if (pipe == pipelines_.end() || mesh == meshes_.end() || material == VK_NULL_HANDLE)

@@ -42,6 +42,12 @@ struct DrawSettings {
     bool operator==(const DrawSettings&) const = default;
 };
 
+// A mesh without uvs cannot take a mode that samples textures through them: it is drawn in this mode
+// (per-fragment lighting with its geometric normal) instead, the rest of the scene in the requested one.
+inline constexpr const char* kFallbackMode = "fragment";
+// The settings `object` is drawn with: `settings`, or the fallback mode (and no variant that does not apply).
+DrawSettings settingsFor(const DrawSettings& settings, const SceneObject& object);
+
 // The GPU copy of one Mesh: vertex and index buffers.
 struct GpuMesh {
     gpu::Buffer vertices;
@@ -111,8 +117,8 @@ class Renderer {
         VkDescriptorSet set = VK_NULL_HANDLE;
         std::size_t capacity = 0; // objects
     };
-    // mode, brdf, variant, colour format, samples, double-sided, has a base-colour texture
-    using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool, bool>;
+    // mode, brdf, variant, colour format, samples, double-sided, has a base-colour texture, light count, tone map
+    using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool, bool, int, int>;
 
     struct DrawItem {
         VkPipeline pipeline;
@@ -120,7 +126,7 @@ class Renderer {
         const GpuMesh* mesh;
     };
     static PipelineKey pipelineKey(const DrawSettings& settings, VkFormat colorFormat,
-                                   VkSampleCountFlagBits samples, const SceneObject& object);
+                                   VkSampleCountFlagBits samples, const Scene& scene, const SceneObject& object);
     VkPipeline pipeline(const PipelineKey& key);
     TracePass& tracePass();
     gpu::Handle<VkPipeline> buildPipeline(const PipelineKey& key);

@@ -1,4 +1,5 @@
-// What the renderer draws: objects (mesh + model matrix + material) lit by one point light, seen by a camera.
+// What the renderer draws: objects (mesh + model matrix + material) lit by the CLI light or a file's punctual
+// lights (KHR_lights_punctual, up to kMaxLights), seen by a camera, exposed and tone mapped.
 // Slide "Space Transforms": lights and camera in world space, vertices and normals in model space.
 #pragma once
 
@@ -14,6 +15,8 @@
 #include "core/image.h"
 #include "core/height_to_normal.h"
 #include "core/mesh.h"
+#include "core/punctual_light.h"
+#include "core/tonemap.h"
 
 namespace wrinkle::render {
 
@@ -64,11 +67,20 @@ struct SceneAnimations {
 
 struct Scene {
     Camera camera;
-    PointLight light;
+    PointLight light; // the CLI light (--light): lights the scene when `lights` is empty
+    // A file's punctual lights, world space; when there are any they light the scene and `light` does not.
+    // The renderer draws the first kMaxLights.
+    std::vector<PunctualLight> lights;
+    Tonemap tonemap = Tonemap::None;
+    float exposureEv = 0.0f; // the lit colour is multiplied by 2^exposureEv before the tone map
     glm::vec3 ambient{0.03f}; // linear ambient radiance
     glm::vec3 flatColor{0.8f, 0.8f, 0.8f};
     std::vector<SceneObject> objects;
     std::shared_ptr<const SceneAnimations> animations; // null: a still scene
 };
+
+// The lights a draw of `scene` is lit by, world space: its file lights (at most kMaxLights), else the CLI light
+// as a LightType::Lecture light (radiance = colour x intensity, no fall-off).
+std::vector<PunctualLight> drawnLights(const Scene& scene);
 
 } // namespace wrinkle::render

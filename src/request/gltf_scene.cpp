@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <set>
 
 #include "request/scene_builder.h"
 #include "core/error.h"
 #include "core/orbit_camera.h"
 #include "io/gltf_loader.h"
 #include "io/gltf_pose.h"
+#include "render/renderer.h"
 
 namespace wrinkle::request {
 
@@ -110,9 +112,11 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
     options.animation = args.get("animation", "");
     if (args.has("time")) options.time = args.getFloat("time", 0.0f);
     options.deformTangents = !args.flag("unskinned-tangents");
+    options.exactNonRigidNodes = args.getChoice("node-lighting", "exact", {"exact", "model-space"}) == "exact";
     std::string key = "gltf:" + std::to_string(options.decodeNormalTextures) + std::to_string(options.decodeMetallicRoughness) +
                       std::to_string(options.regenerateTangents) + std::to_string(int(options.tangentRule)) +
-                      std::to_string(int(options.missingNormals)) + std::to_string(options.deformTangents) + ":" +
+                      std::to_string(int(options.missingNormals)) + std::to_string(options.deformTangents) +
+                      std::to_string(options.exactNonRigidNodes) + ":" +
                       options.animation + ":" + (options.time ? std::to_string(*options.time) : "-") + ":" + path.string();
     std::shared_ptr<const io::GltfScene> loaded = assets.get<io::GltfScene>(key, [&] {
         auto scene = std::make_shared<io::GltfScene>(io::loadGltf(path, options));
@@ -128,18 +132,22 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
     float radius = std::max(glm::length(gltf.boundsMax - gltf.boundsMin) * 0.5f, 1e-4f);
     scene.camera = sceneCamera(args, gltf, aspect, centre, radius);
     applyLightFlags(args, scene, centre + radius * glm::vec3(3.0f, 4.0f, 5.0f));
+    // The file's own lights, unless the command line gives its light(s) instead.
+    if (!args.has("light") && !args.has("lights")) scene.lights = gltf.lights;
+    if (scene.lights.size() > std::size_t(kMaxLights))
+        std::fprintf(stderr, "wrinkle: %s: warning: %zu lights; the first %d are drawn\n", path.string().c_str(),
+                     scene.lights.size(), kMaxLights);
+    applyDisplayFlags(args, scene, Tonemap::KhrPbrNeutral);
 
     Material blinnPhong = materialFlags(args);
     render::MaterialMaps overrides = textureFileFlags(args, assets);
+    std::set<std::pair<int, int>> withoutUvs; // mesh, primitive
     for (std::size_t d = 0; d < gltf.draws.size(); ++d) {
         const io::GltfDraw& draw = gltf.draws[d];
         render::SceneObject object = objectFor(gltf, draw, blinnPhong);
         object.sourceDraw = int(d);
         const io::GltfPrimitive& p = gltf.primitives[std::size_t(draw.primitive)];
-        if (reads.textures && !object.mesh->hasUvs)
-            throw Error(path.string() + ": mesh " + std::to_string(p.meshIndex) + " primitive " +
-                        std::to_string(p.primitiveIndex) + " has no TEXCOORD_" + std::to_string(p.uvSet) +
-                        ", and this mode samples textures through uvs (try --mode fragment)");
+        if (reads.textures && !object.mesh->hasUvs) withoutUvs.insert({p.meshIndex, p.primitiveIndex});
         if (overrides.baseColor) object.maps.baseColor = overrides.baseColor;
         if (overrides.normal) object.maps.normal = overrides.normal;
         if (overrides.height) object.maps.height = overrides.height;
@@ -147,6 +155,15 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
         object.maps.heightStrength = overrides.heightStrength;
         object.maps.heightScale = overrides.heightScale;
         scene.objects.push_back(std::move(object));
+    }
+    if (!withoutUvs.empty()) { // one line per model: the renderer draws these in its fallback mode
+        std::string list;
+        for (auto [mesh, primitive] : withoutUvs)
+            list += (list.empty() ? "" : ", ") + std::to_string(mesh) + "/" + std::to_string(primitive);
+        std::fprintf(stderr,
+                     "wrinkle: %s: warning: %zu primitive(s) without texture coordinates (mesh/primitive %s) are "
+                     "drawn in mode %s with their geometric normals, since this mode samples textures through uvs\n",
+                     path.string().c_str(), withoutUvs.size(), list.c_str(), render::kFallbackMode);
     }
     if (!gltf.rig->animations.empty()) scene.animations = animationsOf(gltf, !args.flag("unskinned-tangents"));
     return scene;

@@ -13,8 +13,8 @@ namespace wrinkle::request {
 // True when `name` (a --scene value) names a glTF file rather than a procedural scene.
 bool isGltfPath(const std::string& name);
 
-// `reads.textures`: the mode samples textures through uvs, so a primitive without uvs is an error naming it;
-// the textures no draw reads are not decoded. Prints the loader's warnings to stderr, one line each,
+// `reads.textures`: the mode samples textures through uvs, so the primitives without uvs are named in one
+// warning (the renderer draws them in render::kFallbackMode); the textures no draw reads are not decoded. Prints the loader's warnings to stderr, one line each,
 // prefixed with the file.
 // The loaded file is kept in `assets` by its path and the load options, for later requests.
 render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path, const SceneReads& reads,

@@ -1,5 +1,6 @@
 #include "request/render_request.h"
 
+#include "request/gltf_scene.h"
 #include "request/gpu_session.h"
 #include "request/scene_builder.h"
 #include "core/error.h"
@@ -30,7 +31,8 @@ const char* renderOptionsHelp() {
                          debug-normalmap-texel, debug-height, raytrace (Whitted: shadows, mirror bounces),
                          pathtrace (Monte Carlo global illumination); beyond the lecture: parallax,
                          parallax-steep, parallax-occlusion, debug-parallax-shadow
-  --brdf NAME            blinn-phong (default), cook-torrance
+  --brdf NAME            blinn-phong, cook-torrance (default: cook-torrance, the glTF BRDF, for glTF files;
+                         blinn-phong for the procedural scenes)
   --variant NAME         a wrong way the lecture warns about, to measure it: none (default),
                          normalize-per-vertex, no-fragment-normalize (fragment, bump, normalmap-*),
                          srgb-normalmap (normalmap-*), flip-green, ignore-handedness (bump, normalmap-*,
@@ -81,7 +83,10 @@ RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive, AssetCa
     request.allModes = args.flag("all-modes");
     render::DrawSettings& settings = request.settings;
     settings.mode = args.getChoice("mode", "fragment", render::modeNames());
-    settings.brdf = render::parseBrdf(args.getChoice("brdf", "blinn-phong", render::brdfNames()));
+    // glTF materials are metallic-roughness: a file is shaded with the glTF BRDF unless asked otherwise.
+    const bool gltfScene = isGltfPath(args.get("scene", "sphere"));
+    settings.brdf = render::parseBrdf(
+        args.getChoice("brdf", gltfScene ? "cook-torrance" : "blinn-phong", render::brdfNames()));
     settings.variant = args.getChoice("variant", "none", render::variantNames());
     settings.pomSteps = parallaxStepsFlag(args);
     try {

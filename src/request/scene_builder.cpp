@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "request/gltf_scene.h"
+#include "request/light_flags.h"
 #include "request/normal_map_inspection.h"
 
 #include "core/error.h"
@@ -24,7 +25,8 @@ const std::vector<std::string>& sceneOptionNames() {
         "eye",       "target",       "fov",       "base-color",  "metallic",     "roughness",
         "specular",  "shininess",    "texture",   "texture-size", "albedo",      "height",
         "normal",    "normal-scale", "height-strength", "normal-convention", "camera", "missing-normals",
-        "tangents",  "animation",    "time",    "height-scale"};
+        "tangents",  "animation",    "time",      "height-scale", "lights",      "exposure",     "tonemap",
+        "node-lighting"};
     return names;
 }
 
@@ -55,6 +57,8 @@ glTF files:
                          before the first keyframe and after the last the end values hold (glTF 3.11)
   --unskinned-tangents   wrong-way demonstration: skinned tangents stay in the bind pose while normals
                          move (the classic bug: a bent normal-mapped surface lit from the wrong side)
+  --node-lighting HOW    exact (default: nodes with non-uniform scale or shear are moved to world space at
+                         load) or model-space (the lecture's path for every node: approximate for those)
                          the file's materials are used; --albedo/--normal/--height replace their maps
 camera and light (world space):
   --eye X,Y,Z            camera position (default 0,0.8,3.2; for glTF: framing the bounds)
@@ -64,6 +68,14 @@ camera and light (world space):
   --light-color R,G,B    linear light colour (default 1,1,1)
   --intensity I          light radiance = colour x intensity, no distance fall-off (default 3)
   --ambient A            ambient radiance (default 0.03)
+  --lights "SPEC; ..."   punctual lights in KHR_lights_punctual's units, up to 8, instead of the CLI light:
+                         SPEC = point|spot|directional pos=X,Y,Z dir=X,Y,Z color=R,G,B intensity=I (cd; lux
+                         for directional) range=R inner=RAD outer=RAD. A glTF file's own lights are used
+                         unless --light or --lights replaces them
+display:
+  --exposure EV          multiply the lit colour by 2^EV before the tone map (default 0)
+  --tonemap NAME         none, khr-pbr-neutral, aces (default: khr-pbr-neutral for glTF files, as
+                         glTF-Sample-Viewer; none for the procedural scenes, whose lecture light stays below 1)
 material:
   --base-color R,G,B     linear albedo (default 0.8,0.3,0.2; multiplies an albedo texture, then default 1,1,1)
   --metallic M           Cook-Torrance metallic in [0,1] (default 0)
@@ -143,6 +155,17 @@ void applyLightFlags(const Args& args, render::Scene& scene, glm::vec3 defaultLi
     scene.light.color = args.getVec3("light-color", {1.0f, 1.0f, 1.0f});
     scene.light.intensity = clampedFloat(args, "intensity", 3.0f, 0.0f, 1e6f);
     scene.ambient = glm::vec3(clampedFloat(args, "ambient", 0.03f, 0.0f, 1e6f));
+    if (auto lights = args.get("lights")) {
+        if (args.has("light")) throw UsageError("--light and --lights cannot be given together");
+        scene.lights = parseLightList(*lights);
+        if (scene.lights.size() > std::size_t(kMaxLights))
+            throw UsageError("--lights: at most " + std::to_string(kMaxLights) + " lights");
+    }
+}
+
+void applyDisplayFlags(const Args& args, render::Scene& scene, Tonemap fallback) {
+    scene.exposureEv = clampedFloat(args, "exposure", 0.0f, -64.0f, 64.0f);
+    scene.tonemap = parseTonemap(args.getChoice("tonemap", tonemapName(fallback), tonemapNames()));
 }
 
 float fieldOfViewFlag(const Args& args) { return clampedFloat(args, "fov", 40.0f, 1.0f, 170.0f); }
@@ -206,6 +229,7 @@ render::Scene buildScene(const Args& args, const SceneReads& reads, float aspect
     scene.camera.target = {0.0f, 0.0f, 0.0f};
     applyCameraFlags(args, scene.camera);
     applyLightFlags(args, scene, {3.0f, 4.0f, 5.0f});
+    applyDisplayFlags(args, scene, Tonemap::None);
 
     render::SceneObject object;
     object.mesh = proceduralMesh(name, tessellation, assets);

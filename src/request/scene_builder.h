@@ -23,7 +23,7 @@ std::vector<std::string> proceduralSceneNames();
 // What the draws of a scene will read, so that a glTF scene decodes only those textures.
 struct SceneReads {
     // The mode reads textures, so a procedural scene without any gets the default pattern (and a glTF
-    // primitive without uvs is an error).
+    // primitive without uvs is drawn in the renderer's fallback mode, with a warning).
     bool textures = true;
     bool normalMaps = true;        // some mode drawn samples the normal map
     bool metallicRoughness = true; // some draw shades with Cook-Torrance (Blinn-Phong reads neither)
@@ -34,7 +34,8 @@ struct SceneReads {
 render::Scene buildScene(const Args& args, const SceneReads& reads, float aspect = 1.0f, AssetCache* assets = nullptr);
 
 // The pieces buildScene assembles, shared with the glTF scene.
-void applyLightFlags(const Args& args, render::Scene& scene, glm::vec3 defaultLight);
+void applyLightFlags(const Args& args, render::Scene& scene, glm::vec3 defaultLight); // --light..., --lights
+void applyDisplayFlags(const Args& args, render::Scene& scene, Tonemap fallback);      // --exposure, --tonemap
 // --fov, checked; and with it --eye and --target, the camera's own as defaults (eye == target refused).
 float fieldOfViewFlag(const Args& args);
 void applyCameraFlags(const Args& args, Camera& camera);
