@@ -8,6 +8,7 @@
 #include "lib/material.glsl"
 #include "lib/textured_fragment.glsl"
 #include "lib/tonemap.glsl"
+#include "lib/gltf_material.glsl"
 
 void main() {
     vec4 base = materialBaseColor(inUv);
@@ -19,5 +20,5 @@ void main() {
     vec3 V = perFragmentNormalize(inToEye);
     SurfaceParams s = objectSurface();
     s.baseColor = base.rgb;
-    outColor = vec4(displayColor(shadeLights(N, V, s, inPosition, inToLight)), 1.0);
+    outColor = vec4(displayColor(shadeSurface(N, V, s, inPosition, inToLight, inUv)), 1.0);
 }

@@ -8,6 +8,7 @@
 #include "lib/material.glsl"
 #include "lib/lights.glsl"
 #include "lib/tonemap.glsl"
+#include "lib/gltf_material.glsl"
 
 layout(location = 0) in vec3 inPosition; // model space
 layout(location = 1) in vec3 inToEye;
@@ -22,5 +23,5 @@ void main() {
     vec3 V = perFragmentNormalize(inToEye);
     SurfaceParams s = objectSurface();
     s.baseColor = base.rgb;
-    outColor = vec4(displayColor(shadeLights(N, V, s, inPosition, inToLight)), 1.0);
+    outColor = vec4(displayColor(shadeSurface(N, V, s, inPosition, inToLight, inUv)), 1.0);
 }

@@ -16,6 +16,7 @@ void main() {
     for (int i = 0; i < WRINKLE_LIGHT_COUNT; ++i)
         colour += shade(N, normalize(modelToLight(i, inPosition)), V, objectSurface(), lightRadianceAt(i, inPosition),
                         vec3(0.0));
-    outColor = colour;
+    colour += object.emission.rgb; // the factor: no textures per vertex
+    outColor = (int(object.maps.w) & WRINKLE_FLAG_UNLIT) != 0 ? object.baseColor.rgb : colour;
     gl_Position = object.modelViewProjection * vec4(inPosition, 1.0);
 }

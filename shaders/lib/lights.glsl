@@ -45,12 +45,17 @@ vec3 lightRadianceAt(int i, vec3 modelPosition) {
     return radiance.rgb * attenuation;
 }
 
-// Ambient once, then every light's BRDF with its own interpolated L (normalised here, per fragment).
-vec3 shadeLights(vec3 N, vec3 V, SurfaceParams s, vec3 modelPosition, vec3 toLight[WRINKLE_LIGHT_COUNT]) {
-    vec3 colour = object.ambient.rgb * s.baseColor;
+// Every light's BRDF with its own interpolated L (normalised here, per fragment); no ambient.
+vec3 sumLights(vec3 N, vec3 V, SurfaceParams s, vec3 modelPosition, vec3 toLight[WRINKLE_LIGHT_COUNT]) {
+    vec3 colour = vec3(0.0);
     for (int i = 0; i < WRINKLE_LIGHT_COUNT; ++i)
         colour += shade(N, perFragmentNormalize(toLight[i]), V, s, lightRadianceAt(i, modelPosition), vec3(0.0));
     return colour;
+}
+
+// Ambient once, then the lights.
+vec3 shadeLights(vec3 N, vec3 V, SurfaceParams s, vec3 modelPosition, vec3 toLight[WRINKLE_LIGHT_COUNT]) {
+    return object.ambient.rgb * s.baseColor + sumLights(N, V, s, modelPosition, toLight);
 }
 
 #endif

@@ -33,6 +33,7 @@ WRINKLE_BLOCK(ObjectUniforms, 0, 0) {
     vec4 flatColor;           // rgb: the `flat` mode's constant colour (linear)
     vec4 parallax;            // x: height scale in scene units (0: --height-strength texels), y, z: min, max steps
     vec4 display;             // x: exposure scale 2^EV; y: world units per model unit (the node's uniform scale)
+    vec4 emission;            // rgb: emitted radiance (glTF emissiveFactor x emissiveStrength); w: occlusion strength
     // The lights (lib/lights.glsl; the first WRINKLE_LIGHT_COUNT are used), moved world -> model space on the
     // CPU like lightPosition above, which repeats light 0 for single-light code.
     vec4 lightPositions[WRINKLE_MAX_LIGHTS]; // xyz: position (point, spot, lecture) or unit vector toward it (directional)
@@ -45,5 +46,6 @@ WRINKLE_BLOCK_END(object)
 // Bits of maps.w.
 #define WRINKLE_FLAG_DOUBLE_SIDED 1
 #define WRINKLE_FLAG_ALPHA_MASK 2
+#define WRINKLE_FLAG_UNLIT 4 // KHR_materials_unlit
 
 #endif

@@ -129,18 +129,31 @@ void preflight(const Source& source, const Json& root) {
     }
 }
 
-void checkVersionAndExtensions(const Source& source, const tinygltf::Model& model) {
+void checkVersionAndExtensions(const Source& source, const tinygltf::Model& model, std::vector<std::string>& warnings) {
     const std::string& version = model.asset.version;
     if (version.empty() || version[0] != '2' || (version.size() > 1 && version[1] != '.'))
         source.fail("asset.version is '" + version + "': only glTF 2.x files are read");
     const std::string& minVersion = model.asset.minVersion;
     if (!minVersion.empty() && minVersion != "2.0")
         source.fail("asset.minVersion is '" + minVersion + "': wrinkle reads glTF 2.0");
-    // Only extensions that change what is drawn need be known to draw a file: these wrinkle reads.
-    static const std::set<std::string> supported = {"KHR_mesh_quantization", "KHR_lights_punctual"};
-    for (const auto& extension : model.extensionsRequired)
-        if (!supported.count(extension))
+    // Extensions wrinkle reads; and those that only refine a material (drawn without them, with a warning).
+    // Any other required extension may change the geometry (Draco, meshopt, instancing, or one unknown):
+    // the spec says such a file must not be drawn.
+    static const std::set<std::string> supported = {"KHR_mesh_quantization", "KHR_lights_punctual",
+                                                    "KHR_materials_emissive_strength", "KHR_materials_unlit"};
+    static const std::set<std::string> materialOnly = {
+        "KHR_texture_transform",      "KHR_materials_clearcoat",   "KHR_materials_sheen",
+        "KHR_materials_transmission", "KHR_materials_volume",      "KHR_materials_ior",
+        "KHR_materials_specular",     "KHR_materials_iridescence", "KHR_materials_anisotropy",
+        "KHR_materials_variants",     "KHR_materials_dispersion",  "KHR_materials_pbrSpecularGlossiness"};
+    std::set<std::string> warned;
+    for (const auto& extension : model.extensionsRequired) {
+        if (supported.count(extension)) continue;
+        if (!materialOnly.count(extension))
             source.fail("requires the extension " + extension + ", which wrinkle does not support");
+        if (warned.insert(extension).second)
+            warnings.push_back("requires " + extension + ", which only refines materials: drawn without it");
+    }
 }
 
 } // namespace
@@ -191,7 +204,7 @@ tinygltf::Model readDocument(Source& source, std::vector<std::string>& warnings)
     }
     if (!ok) source.fail(err.empty() ? "tinygltf cannot read it" : oneLine(err));
     if (!warn.empty()) warnings.push_back(oneLine(warn));
-    checkVersionAndExtensions(source, model);
+    checkVersionAndExtensions(source, model, warnings);
     return model;
 }
 

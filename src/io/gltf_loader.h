@@ -59,6 +59,9 @@ struct GltfLoadOptions {
     // false: skinned tangents stay in the bind pose (the classic bug, kept as a wrong-way variant for tests
     // and demonstrations: a bent normal-mapped surface is then lit from the wrong side).
     bool deformTangents = true;
+    // true: metallicRoughnessTexture is sampled per texel. false: the old rule (its means fold into the
+    // factors, one metallic and roughness per material), kept to measure what per-texel changes.
+    bool perTexelMetallicRoughness = true;
     // true: a node whose transform is not rigid with uniform scale (non-uniform scale, shear) has its
     // primitives moved into world space at load (core/world_space_mesh.h) and drawn with an identity model
     // matrix, which lights them exactly. false: the lecture's model-space path, approximate there (warned).
@@ -90,13 +93,18 @@ struct GltfTexture {
 struct GltfMaterial {
     std::string name;
     glm::vec4 baseColorFactor{1.0f}; // linear RGBA
-    float metallic = 1.0f;           // factor x (the mean of the metallicRoughnessTexture's B, when present)
-    float roughness = 1.0f;          // factor x (the mean of its G, when present)
+    float metallic = 1.0f;           // factor (x the mean of the texture's B with perTexelMetallicRoughness off)
+    float roughness = 1.0f;          // factor (x the mean of its G, likewise)
     GltfTexture baseColor;           // sRGB
     GltfTexture normal;              // data, green = +Y
     float normalScale = 1.0f;
-    int occlusionImage = -1;         // glTF image index (not decoded: the renderer has no occlusion slot)
-    float occlusionStrength = 1.0f;
+    GltfTexture metallicRoughness;   // data: G roughness, B metallic, per texel (times the factors)
+    GltfTexture occlusion;           // data: R, applied to the ambient (indirect) light only
+    int occlusionImage = -1;         // glTF image index of the occlusion texture
+    float occlusionStrength = 1.0f;  // 1 + strength * (R - 1)
+    GltfTexture emissive;            // sRGB
+    glm::vec3 emissiveFactor{0.0f};  // linear, times KHR_materials_emissive_strength's emissiveStrength
+    bool unlit = false;              // KHR_materials_unlit: the base colour is the result
     bool doubleSided = false;
     enum class Alpha { Opaque, Mask, Blend } alphaMode = Alpha::Opaque;
     float alphaCutoff = 0.5f;

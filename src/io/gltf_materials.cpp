@@ -1,6 +1,7 @@
 // Materials, textures and samplers (glTF 2.0 §3.9 metallic-roughness materials, §3.8 textures): factors,
-// base colour (sRGB) and normal (data) textures decoded through OpenImageIO, the metallic-roughness
-// texture folded into the factors, samplers reduced to the renderer's repeat / clamp-to-edge choice.
+// base colour (sRGB), normal, metallic-roughness and occlusion (data) and emissive (sRGB) textures decoded,
+// KHR_materials_emissive_strength and KHR_materials_unlit read, samplers reduced to the renderer's repeat /
+// clamp-to-edge choice.
 #include <algorithm>
 #include <cmath>
 
@@ -72,6 +73,21 @@ float channelMean(const Image8& image, int channel) {
 
 float clamped(double v, float lo, float hi) { return float(std::fmin(std::fmax(v, double(lo)), double(hi))); }
 
+// emissiveFactor (§3.9.5) times KHR_materials_emissive_strength's emissiveStrength (default 1).
+void convertEmission(const Source& source, const tinygltf::Material& m, const std::string& what, GltfMaterial& out) {
+    if (m.emissiveFactor.size() != 3) return; // tinygltf fills the default (0, 0, 0); anything else is no emission
+    float strength = 1.0f;
+    auto it = m.extensions.find("KHR_materials_emissive_strength");
+    if (it != m.extensions.end() && it->second.IsObject() && it->second.Has("emissiveStrength")) {
+        const tinygltf::Value& v = it->second.Get("emissiveStrength");
+        const double s = v.IsNumber() || v.IsInt() ? v.GetNumberAsDouble() : -1.0;
+        if (!(std::isfinite(s) && s >= 0.0 && s < 1e9))
+            source.fail(what + ": KHR_materials_emissive_strength emissiveStrength must be a finite number >= 0");
+        strength = float(s);
+    }
+    for (int c = 0; c < 3; ++c) out.emissiveFactor[c] = clamped(m.emissiveFactor[std::size_t(c)], 0.0f, 1.0f) * strength;
+}
+
 GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model, int index,
                              const GltfLoadOptions& options, ImageCache& images, std::vector<std::string>& warnings) {
     const bool decode = options.decodeTextures;
@@ -97,7 +113,12 @@ GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model,
                              m.normalTexture.extensions, decode && options.decodeNormalTextures, images,
                              what + " normalTexture", warnings);
     out.normalScale = float(m.normalTexture.scale);
-    if (pbr.metallicRoughnessTexture.index >= 0 && decode && options.decodeMetallicRoughness) {
+    if (options.perTexelMetallicRoughness) {
+        out.metallicRoughness = loadTexture(source, model, pbr.metallicRoughnessTexture.index,
+                                            pbr.metallicRoughnessTexture.texCoord, pbr.metallicRoughnessTexture.extensions,
+                                            decode && options.decodeMetallicRoughness, images,
+                                            what + " metallicRoughnessTexture", warnings);
+    } else if (pbr.metallicRoughnessTexture.index >= 0 && decode && options.decodeMetallicRoughness) {
         // The renderer has one metallic and one roughness per object: the texture's means stand in for it.
         TextureRef ref = textureRef(source, model, pbr.metallicRoughnessTexture.index,
                                     what + " metallicRoughnessTexture");
@@ -112,12 +133,14 @@ GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model,
     if (m.occlusionTexture.index >= 0) {
         out.occlusionImage = textureRef(source, model, m.occlusionTexture.index, what + " occlusionTexture").image;
         out.occlusionStrength = clamped(m.occlusionTexture.strength, 0.0f, 1.0f);
+        out.occlusion = loadTexture(source, model, m.occlusionTexture.index, m.occlusionTexture.texCoord,
+                                    m.occlusionTexture.extensions, decode, images, what + " occlusionTexture", warnings);
     }
-    for (double e : m.emissiveFactor)
-        if (e > 0.0) {
-            warnings.push_back(what + ": emission is not drawn");
-            break;
-        }
+    convertEmission(source, m, what, out);
+    out.emissive = loadTexture(source, model, m.emissiveTexture.index, m.emissiveTexture.texCoord,
+                               m.emissiveTexture.extensions, decode && out.emissiveFactor != glm::vec3(0.0f), images,
+                               what + " emissiveTexture", warnings);
+    out.unlit = m.extensions.count("KHR_materials_unlit") != 0;
     out.doubleSided = m.doubleSided;
     out.alphaCutoff = clamped(m.alphaCutoff, 0.0f, 1.0f);
     if (m.alphaMode == "MASK") out.alphaMode = GltfMaterial::Alpha::Mask;
@@ -160,6 +183,9 @@ std::vector<int> imagesToDecode(const tinygltf::Model& model, const std::vector<
         add(m.pbrMetallicRoughness.baseColorTexture.index);
         if (options.decodeNormalTextures) add(m.normalTexture.index);
         if (options.decodeMetallicRoughness) add(m.pbrMetallicRoughness.metallicRoughnessTexture.index);
+        add(m.occlusionTexture.index);
+        if (m.emissiveFactor.size() == 3 && (m.emissiveFactor[0] > 0 || m.emissiveFactor[1] > 0 || m.emissiveFactor[2] > 0))
+            add(m.emissiveTexture.index);
     }
     return images;
 }

@@ -11,7 +11,7 @@ namespace wrinkle::render {
 
 namespace {
 constexpr uint32_t kSetsPerPool = 128;
-constexpr uint32_t kBindings = 3;
+constexpr uint32_t kBindings = 6; // shaders/lib/material.glsl and lib/gltf_material.glsl
 
 // float -> IEEE half, round to nearest even; heights are in [0, 1], so no overflow handling is needed
 // beyond clamping to the largest finite half.
@@ -117,7 +117,10 @@ MaterialCache::SetKey MaterialCache::setKey(const MaterialMaps& maps, bool norma
     const Image8* base = maps.baseColor ? maps.baseColor.get() : white_.get();
     const Image8* normal = maps.normal ? maps.normal.get() : flatNormal_.get();
     const ImageF* height = maps.height ? maps.height.get() : zeroHeight_.get();
-    return {base, normal, height, normalAsSrgb, maps.clampToEdge};
+    // White stands in for each glTF map: the factors alone (metallic, roughness, occlusion 1, emissive).
+    auto orWhite = [&](const std::shared_ptr<const Image8>& image) { return image ? image.get() : white_.get(); };
+    return {base, normal, height, orWhite(maps.metallicRoughness), orWhite(maps.occlusion), orWhite(maps.emissive),
+            normalAsSrgb, maps.clampToEdge};
 }
 
 std::array<VkDescriptorImageInfo, 2> MaterialCache::preparedImages(const MaterialMaps& maps, bool normalAsSrgb) const {
@@ -137,14 +140,19 @@ void MaterialCache::prepare(const MaterialMaps& maps, bool normalAsSrgb, gpu::Up
     const void* base = std::get<0>(key);
     const void* normal = std::get<1>(key);
     const void* height = std::get<2>(key);
-    for (const auto& owner : {std::shared_ptr<const void>(maps.baseColor), std::shared_ptr<const void>(maps.normal),
-                              std::shared_ptr<const void>(maps.height)})
+    for (const auto& owner :
+         {std::shared_ptr<const void>(maps.baseColor), std::shared_ptr<const void>(maps.normal),
+          std::shared_ptr<const void>(maps.height), std::shared_ptr<const void>(maps.metallicRoughness),
+          std::shared_ptr<const void>(maps.occlusion), std::shared_ptr<const void>(maps.emissive)})
         if (owner) owners_.push_back(owner);
 
     const gpu::Texture* textures[kBindings] = {
         &texture(base, Kind::BaseColor, maps, uploads),
         &texture(normal, normalAsSrgb ? Kind::NormalAsSrgb : Kind::Normal, maps, uploads),
-        &texture(height, Kind::Height, maps, uploads)};
+        &texture(height, Kind::Height, maps, uploads),
+        &texture(std::get<3>(key), Kind::Normal, maps, uploads),    // data: UNORM
+        &texture(std::get<4>(key), Kind::Normal, maps, uploads),    // data: UNORM
+        &texture(std::get<5>(key), Kind::BaseColor, maps, uploads)}; // colour: sRGB
     VkDescriptorSet set = allocateSet();
     VkDescriptorImageInfo infos[kBindings];
     VkWriteDescriptorSet writes[kBindings];

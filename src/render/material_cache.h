@@ -1,5 +1,6 @@
 // The GPU side of materials: one texture per CPU image (uploaded once, mipmapped), and one descriptor set
-// (set 1: base colour, normal map, height map) per combination the scene draws.
+// (set 1: base colour, normal map, height map, metallic-roughness, occlusion, emissive) per combination the
+// scene draws.
 #pragma once
 
 #include <array>
@@ -32,7 +33,8 @@ class MaterialCache {
 
   private:
     enum class Kind { BaseColor, Normal, NormalAsSrgb, Height };
-    using SetKey = std::tuple<const void*, const void*, const void*, bool, bool>;
+    // base, normal, height, metallic-roughness, occlusion, emissive; normal as sRGB; clamp to edge
+    using SetKey = std::tuple<const void*, const void*, const void*, const void*, const void*, const void*, bool, bool>;
     SetKey setKey(const MaterialMaps& maps, bool normalAsSrgb) const;
     const gpu::Texture& texture(const void* key, Kind kind, const MaterialMaps& maps, gpu::UploadBatch& uploads);
     VkDescriptorSet allocateSet();

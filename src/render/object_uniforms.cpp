@@ -53,13 +53,14 @@ ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, flo
     u.baseColor = glm::vec4(m.baseColor, 1.0f);
     u.surface = glm::vec4(m.metallic, m.roughness, m.specular, m.shininess);
     int flags = (object.doubleSided ? WRINKLE_FLAG_DOUBLE_SIDED : 0) |
-                (object.alphaMask ? WRINKLE_FLAG_ALPHA_MASK : 0);
+                (object.alphaMask ? WRINKLE_FLAG_ALPHA_MASK : 0) | (object.unlit ? WRINKLE_FLAG_UNLIT : 0);
     u.baseColor.a = object.alphaFactor;
     u.maps = glm::vec4(object.maps.normalScale, object.maps.heightStrength, object.alphaCutoff, float(flags));
     u.flatColor = glm::vec4(scene.flatColor, 1.0f);
     u.parallax = glm::vec4(object.maps.heightScale, float(steps.min), float(steps.max), 0.0f);
     const float worldPerModel = std::cbrt(std::abs(glm::determinant(glm::mat3(object.model))));
     u.display = glm::vec4(std::exp2(scene.exposureEv), worldPerModel, 0.0f, 0.0f);
+    u.emission = glm::vec4(object.emissive, object.occlusionStrength);
     return u;
 }
 

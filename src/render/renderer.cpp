@@ -52,8 +52,8 @@ Renderer::Renderer(const gpu::Context& context, gpu::ShaderCompiler& compiler, V
 Renderer::~Renderer() { vkDeviceWaitIdle(context_.device()); }
 
 gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
-    const auto& [modeName, brdf, variantName, colorFormat, samples, doubleSided, baseTexture, lightCount, tonemap] =
-        key;
+    const auto& [modeName, brdf, variantName, colorFormat, samples, doubleSided, baseTexture, lightCount, tonemap,
+                 gltfMaps] = key;
     const ModeInfo& mode = findMode(modeName);
     const VariantInfo* variant = findVariant(variantName, modeName);
     auto defines = shaderDefines(mode, Brdf(brdf), variant);
@@ -64,6 +64,7 @@ gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
     defines.emplace_back("WRINKLE_LIGHT_COUNT=" + std::to_string(lightCount));
     if (Tonemap(tonemap) == Tonemap::KhrPbrNeutral) defines.emplace_back("TONEMAP_KHR_PBR_NEUTRAL");
     if (Tonemap(tonemap) == Tonemap::Aces) defines.emplace_back("TONEMAP_ACES");
+    if (gltfMaps) defines.emplace_back("GLTF_MATERIAL_MAPS"); // the procedural scenes sample none of them
     // Debug views write exact bytes; on a linear target they must not undo an sRGB encode.
     if (colorFormat != VK_FORMAT_R8G8B8A8_SRGB && colorFormat != VK_FORMAT_B8G8R8A8_SRGB)
         defines.emplace_back("LINEAR_TARGET");
@@ -99,7 +100,8 @@ Renderer::PipelineKey Renderer::pipelineKey(const DrawSettings& settings, VkForm
     const DrawSettings drawn = settingsFor(settings, object);
     return {drawn.mode,         int(drawn.brdf),            drawn.variant,
             int(colorFormat),   int(samples),               object.doubleSided,
-            object.maps.baseColor != nullptr, int(drawnLights(scene).size()), int(scene.tonemap)};
+            object.maps.baseColor != nullptr, int(drawnLights(scene).size()), int(scene.tonemap),
+            object.maps.hasGltfMaps()};
 }
 
 VkPipeline Renderer::pipeline(const PipelineKey& key) {
@@ -132,7 +134,7 @@ void Renderer::preparePipeline(const DrawSettings& settings, VkFormat colorForma
     if (findMode(settings.mode).traced) return tracePass().preparePipelines(settings, colorFormat, samples);
     for (bool baseTexture : {false, true})
         pipeline({settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples), false,
-                  baseTexture, 1, int(Tonemap::None)});
+                  baseTexture, 1, int(Tonemap::None), false});
 }
 
 void Renderer::prepare(const Scene& scene, const DrawSettings& settings, VkFormat colorFormat,

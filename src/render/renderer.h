@@ -117,8 +117,9 @@ class Renderer {
         VkDescriptorSet set = VK_NULL_HANDLE;
         std::size_t capacity = 0; // objects
     };
-    // mode, brdf, variant, colour format, samples, double-sided, has a base-colour texture, light count, tone map
-    using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool, bool, int, int>;
+    // mode, brdf, variant, colour format, samples, double-sided, has a base-colour texture, light count, tone map,
+    // has glTF metallic-roughness / occlusion / emissive maps
+    using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool, bool, int, int, bool>;
 
     struct DrawItem {
         VkPipeline pipeline;

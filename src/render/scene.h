@@ -39,6 +39,11 @@ struct MaterialMaps {
     // texel widths of the height map, the height bump mapping and the baked normal map stand for.
     float heightScale = 0.0f;
     bool clampToEdge = false;                // default: textures repeat
+    // glTF metallic-roughness maps (absent: white, the factors alone).
+    std::shared_ptr<const Image8> metallicRoughness; // RGBA8 data: G roughness, B metallic (times the factors)
+    std::shared_ptr<const Image8> occlusion;         // RGBA8 data: R, on the ambient light only
+    std::shared_ptr<const Image8> emissive;          // RGBA8, sRGB-encoded colour (times emissive below)
+    bool hasGltfMaps() const { return metallicRoughness || occlusion || emissive; }
 };
 
 struct SceneObject {
@@ -51,6 +56,9 @@ struct SceneObject {
     float alphaCutoff = 0.5f;
     float alphaFactor = 1.0f; // multiplies the base colour texture's alpha (glTF baseColorFactor.a)
     int sourceDraw = -1;      // the file's draw it came from (an animated scene re-poses it), -1: none
+    glm::vec3 emissive{0.0f};     // linear emitted radiance (glTF emissiveFactor x emissiveStrength)
+    float occlusionStrength = 1.0f; // glTF occlusionTexture.strength
+    bool unlit = false;           // KHR_materials_unlit: drawn as its base colour
 };
 
 struct Scene;

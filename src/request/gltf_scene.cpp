@@ -41,6 +41,12 @@ render::SceneObject objectFor(const io::GltfScene& gltf, const io::GltfDraw& dra
     object.maps.normal = m.normal.image;
     object.maps.normalScale = m.normalScale;
     object.maps.clampToEdge = m.normal.image ? m.normal.clampToEdge : m.baseColor.clampToEdge;
+    object.maps.metallicRoughness = m.metallicRoughness.image;
+    object.maps.occlusion = m.occlusion.image;
+    object.maps.emissive = m.emissive.image;
+    object.emissive = m.emissiveFactor;
+    object.occlusionStrength = m.occlusionStrength;
+    object.unlit = m.unlit;
     object.doubleSided = m.doubleSided;
     object.alphaMask = m.alphaMode == io::GltfMaterial::Alpha::Mask;
     object.alphaCutoff = m.alphaCutoff;
@@ -112,6 +118,8 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
     options.animation = args.get("animation", "");
     if (args.has("time")) options.time = args.getFloat("time", 0.0f);
     options.deformTangents = !args.flag("unskinned-tangents");
+    options.perTexelMetallicRoughness =
+        args.getChoice("metallic-roughness", "per-texel", {"per-texel", "averaged"}) == "per-texel";
     options.exactNonRigidNodes = args.getChoice("node-lighting", "exact", {"exact", "model-space"}) == "exact";
     std::string key = "gltf:" + std::to_string(options.decodeNormalTextures) + std::to_string(options.decodeMetallicRoughness) +
                       std::to_string(options.regenerateTangents) + std::to_string(int(options.tangentRule)) +

@@ -26,7 +26,7 @@ const std::vector<std::string>& sceneOptionNames() {
         "specular",  "shininess",    "texture",   "texture-size", "albedo",      "height",
         "normal",    "normal-scale", "height-strength", "normal-convention", "camera", "missing-normals",
         "tangents",  "animation",    "time",      "height-scale", "lights",      "exposure",     "tonemap",
-        "node-lighting"};
+        "node-lighting", "metallic-roughness"};
     return names;
 }
 
@@ -57,6 +57,8 @@ glTF files:
                          before the first keyframe and after the last the end values hold (glTF 3.11)
   --unskinned-tangents   wrong-way demonstration: skinned tangents stay in the bind pose while normals
                          move (the classic bug: a bent normal-mapped surface lit from the wrong side)
+  --metallic-roughness M per-texel (default: the texture's G and B per texel, as glTF 2.0 3.9.2 says) or
+                         averaged (the old rule: its means folded into one metallic and roughness per material)
   --node-lighting HOW    exact (default: nodes with non-uniform scale or shear are moved to world space at
                          load) or model-space (the lecture's path for every node: approximate for those)
                          the file's materials are used; --albedo/--normal/--height replace their maps

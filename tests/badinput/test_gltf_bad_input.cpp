@@ -214,11 +214,11 @@ TEST(GltfBadInput, EveryValidatorFileLoadsOrIsRefusedInOneLine) {
     RecordProperty("rejected_fatal", std::to_string(perOutcome["report"]));
     RecordProperty("rejected_tolerated", std::to_string(perOutcome["limit"]));
     // The counts of the list, measured with tinygltf 2.7: the walk cannot pass with every file refused.
-    EXPECT_EQ(perOutcome["loads"], 184);
+    EXPECT_EQ(perOutcome["loads"], 185); // 184 before KHR_materials_unlit was read (issue 14)
     EXPECT_EQ(perOutcome["report"], 48);
-    EXPECT_EQ(perOutcome["limit"], 31);
+    EXPECT_EQ(perOutcome["limit"], 30);
     EXPECT_EQ(perOutcome["unlisted"], 0);
-    EXPECT_EQ(loadedWithErrors, 117u); // loaded although the report has errors, all in what is not drawn
+    EXPECT_EQ(loadedWithErrors, 118u); // loaded although the report has errors, all in what is not drawn
     // A hang guard, not a speed bound (speed is measured in benchmarks): measured 0.004 s (Release).
     EXPECT_LT(slowest.seconds, 10.0) << "a file took long enough to look like a hang";
 }

@@ -117,13 +117,16 @@ TEST_F(GpuTest, ABadRequestThrowsBeforeRecordingAndTheLastGoodOneStillDraws) {
     auto bare = std::make_shared<Mesh>(*untextured.objects[0].mesh);
     bare->hasUvs = false;
     untextured.objects[0].mesh = bare;
-    EXPECT_THROW(renderer().prepare(untextured, good, VK_FORMAT_R8G8B8A8_SRGB, VK_SAMPLE_COUNT_1_BIT), Error);
-    // recordDraws of something never prepared records nothing and says so.
+    // recordDraws of something never prepared (this mesh was never uploaded) records nothing and says so.
     context().submitAndWait([&](VkCommandBuffer cmd) {
         EXPECT_THROW(renderer().recordDraws(cmd, VK_FORMAT_R8G8B8A8_SRGB, VK_SAMPLE_COUNT_1_BIT, 1.0f, untextured,
                                             {"debug-uv", Brdf::BlinnPhong, "none"}),
                      std::logic_error);
     });
+    // A mesh without uvs is no longer a bad request: it is drawn in the fallback mode.
+    EXPECT_NO_THROW(renderer().prepare(untextured, good, VK_FORMAT_R8G8B8A8_SRGB, VK_SAMPLE_COUNT_1_BIT));
+    EXPECT_EQ(render::settingsFor(good, untextured.objects[0]).mode, render::kFallbackMode);
+    EXPECT_EQ(render::settingsFor(good, scene.objects[0]).mode, good.mode);
     Image8 after = render(scene, good, 64, 48);
     EXPECT_EQ(before.pixels, after.pixels);
 }

@@ -1,0 +1,193 @@
+// glTF 2.0 §3.9 materials as the spec defines them, on a hand-written quad against the CPU oracle: a
+// metallic-roughness texture whose halves differ (each half matches the oracle with that half's values),
+// occlusion strength 1 and 0, emission alone through the tone map (KHR_materials_emissive_strength). Each has a
+// must-fail twin running the old rule (averaged metallic-roughness), strength 0, or no tone map.
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "app/render_request.h"
+#include "compare/metrics.h"
+#include "core/reference_renderer.h"
+#include "core/srgb.h"
+#include "core/tonemap.h"
+#include "gpu/gpu_fixture.h"
+#include "io/image_io.h"
+#include "support/gltf_builder.h"
+#include "support/test_env.h"
+
+namespace wrinkle::test {
+namespace {
+
+constexpr int kSize = 96;
+using Json = GltfBuilder::Json;
+const glm::vec3 kBase{0.8f, 0.6f, 0.4f};
+const glm::vec3 kEye{0.0f, 0.0f, 3.0f};
+const char* kLight = "point pos=0.4,0.6,1.2 color=1,1,1 intensity=2";
+
+// The unit quad scaled to [-1, 1]^2 (the oracle's TexturedQuad) with `material`'s extra JSON and images.
+std::filesystem::path quadWith(const std::filesystem::path& dir, Json material, const std::vector<Image8>& images) {
+    QuadData q;
+    GltfBuilder b;
+    Json attributes = {{"POSITION", b.floats(q.positions, "VEC3")}, {"NORMAL", b.floats(q.normals, "VEC3")},
+                       {"TEXCOORD_0", b.floats(q.uvs, "VEC2")}};
+    Json primitive = GltfBuilder::primitive(attributes, b.add(q.indices, 5125, "SCALAR"));
+    primitive["material"] = 0;
+    b.mesh({primitive});
+    b.scene({b.node({{"mesh", 0}, {"translation", {-1.0, -1.0, 0.0}}, {"scale", {2.0, 2.0, 2.0}}})});
+    b.doc()["images"] = Json::array();
+    b.doc()["textures"] = Json::array();
+    for (std::size_t i = 0; i < images.size(); ++i) {
+        const std::string name = "map" + std::to_string(i) + ".png";
+        io::writeImage(dir / name, images[i]);
+        b.doc()["images"].push_back({{"uri", name}});
+        b.doc()["textures"].push_back({{"source", i}});
+    }
+    material["pbrMetallicRoughness"]["baseColorFactor"] = {kBase.r, kBase.g, kBase.b, 1.0};
+    b.doc()["materials"] = Json::array({material});
+    return b.write(dir, "quad");
+}
+
+Image8 solid(int width, int height, std::function<glm::u8vec4(int x)> texel) {
+    Image8 image(width, height, 4, 255);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            for (int c = 0; c < 4; ++c) image.at(x, y, c) = texel(x)[c];
+    return image;
+}
+
+ReferenceView oracle(Material m, float ambient) {
+    ReferenceView view;
+    view.camera.eye = kEye;
+    view.width = view.height = kSize;
+    view.brdf = Brdf::CookTorrance;
+    view.tonemap = Tonemap::KhrPbrNeutral;
+    view.material = m;
+    view.light.ambient = glm::vec3(ambient);
+    PunctualLight l;
+    l.type = LightType::Point;
+    l.position = {0.4f, 0.6f, 1.2f};
+    l.intensity = 2.0f;
+    view.lights = {l};
+    return view;
+}
+
+// Pixels whose x lies in [x0, x1), the quad's interior only.
+compare::Metrics band(const Image8& expected, const Image8& actual, int x0, int x1) {
+    compare::Mask mask = compare::interiorMask(expected, actual, 1);
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x)
+            if (x < x0 || x >= x1) mask[std::size_t(y) * kSize + std::size_t(x)] = false;
+    return compare::compareImages(expected, actual, mask);
+}
+
+} // namespace
+
+class GltfMaterials : public GpuTest {
+  protected:
+    Image8 draw(const std::filesystem::path& file, std::vector<std::string> extra) {
+        std::vector<std::string> argv = {"--scene", file.string(), "--mode", "fragment", "--size",
+                                         std::to_string(kSize) + "x" + std::to_string(kSize), "--eye", "0,0,3",
+                                         "--target", "0,0,0", "--fov", "40"};
+        argv.insert(argv.end(), extra.begin(), extra.end());
+        app::Args args(argv, app::renderSwitchNames(), app::renderOptionNames());
+        app::RenderRequest request = app::parseRenderRequest(args);
+        return render(request.scene, request.settings, kSize, kSize);
+    }
+
+    // Left half rough dielectric (G 230, B 0), right half smooth metal (G 51, B 255); factors 1.
+    std::pair<compare::Metrics, compare::Metrics> metallicRoughnessHalves(const std::string& rule) {
+        auto dir = outputDir("GltfMaterials-mr-" + rule);
+        Image8 mr = solid(64, 64, [](int x) { return x < 32 ? glm::u8vec4(0, 230, 0, 255) : glm::u8vec4(0, 51, 255, 255); });
+        Json material = {{"pbrMetallicRoughness", {{"metallicFactor", 1.0}, {"roughnessFactor", 1.0},
+                                                   {"metallicRoughnessTexture", {{"index", 0}}}}}};
+        Image8 gpu = draw(quadWith(dir, material, {mr}), {"--lights", kLight, "--metallic-roughness", rule});
+        Material rough, metal;
+        rough.baseColor = metal.baseColor = kBase;
+        rough.metallic = 0.0f, rough.roughness = 230.0f / 255.0f;
+        metal.metallic = 1.0f, metal.roughness = 51.0f / 255.0f;
+        Image8 left = encodeSrgb8(renderReferenceQuad(oracle(rough, 0.03f), {}));
+        Image8 right = encodeSrgb8(renderReferenceQuad(oracle(metal, 0.03f), {}));
+        io::writeImage(dir / "gpu.png", gpu);
+        auto l = band(left, gpu, 0, kSize / 2 - 3), r = band(right, gpu, kSize / 2 + 3, kSize);
+        std::printf("metallic-roughness %s: left %s\n  right %s\n", rule.c_str(), compare::describe(l).c_str(),
+                    compare::describe(r).c_str());
+        return {l, r};
+    }
+
+    // A uniform occlusion texel R = 64 (0.25), lit by ambient alone.
+    Image8 occluded(const std::string& name, double strength) {
+        Image8 ao = solid(8, 8, [](int) { return glm::u8vec4(64, 64, 64, 255); });
+        Json material = {{"occlusionTexture", {{"index", 0}, {"strength", strength}}},
+                         {"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.5}}}};
+        return draw(quadWith(outputDir("GltfMaterials-" + name), material, {ao}),
+                    {"--intensity", "0", "--ambient", "0.9", "--tonemap", "none"});
+    }
+
+    // Emission alone: black base, no light, no ambient; emissiveFactor (0.5, 0.25, 0.125) x strength 3.
+    glm::vec3 emittedPixel(const std::string& tonemap) {
+        Json material = {{"emissiveFactor", {0.5, 0.25, 0.125}},
+                         {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 3.0}}}}}};
+        auto dir = outputDir("GltfMaterials-emission-" + tonemap);
+        Image8 gpu = draw(quadWith(dir, material, {}), {"--intensity", "0", "--ambient", "0", "--tonemap", tonemap});
+        return {gpu.at(kSize / 2, kSize / 2, 0), gpu.at(kSize / 2, kSize / 2, 1), gpu.at(kSize / 2, kSize / 2, 2)};
+    }
+};
+
+TEST_F(GltfMaterials, MetallicRoughnessTextureHalvesMatchTheOraclePerHalf) {
+    auto [left, right] = metallicRoughnessHalves("per-texel");
+    // Measured 0.100 (left) and 0.062 (right) mean, max 1: bound 2x the larger.
+    EXPECT_LE(left.meanAbs, 0.2) << compare::describe(left);
+    EXPECT_LE(right.meanAbs, 0.2) << compare::describe(right);
+    EXPECT_GT(left.pixels, kSize * kSize / 4);
+    EXPECT_GT(right.pixels, kSize * kSize / 4);
+}
+
+TEST_F(GltfMaterials, MustFailTwinMetallicRoughnessAveraged) {
+    auto [left, right] = metallicRoughnessHalves("averaged");
+    EXPECT_GT(std::max(left.meanAbs, right.meanAbs), 0.2); // measured 21 and 52
+}
+
+TEST_F(GltfMaterials, OcclusionStrengthOneDarkensTheAmbientAndZeroDoesNot) {
+    Image8 full = occluded("ao-1", 1.0), none = occluded("ao-0", 0.0);
+    Material m;
+    m.baseColor = kBase;
+    m.metallic = 0.0f, m.roughness = 0.5f;
+    ReferenceView view = oracle(m, 0.9f * (64.0f / 255.0f));
+    view.tonemap = Tonemap::None;
+    view.lights[0].intensity = 0.0f;
+    Image8 expectedFull = encodeSrgb8(renderReferenceQuad(view, {}));
+    view.light.ambient = glm::vec3(0.9f);
+    Image8 expectedNone = encodeSrgb8(renderReferenceQuad(view, {}));
+    auto f = band(expectedFull, full, 0, kSize), n = band(expectedNone, none, 0, kSize);
+    std::printf("occlusion 1: %s\nocclusion 0: %s\n", compare::describe(f).c_str(), compare::describe(n).c_str());
+    // Measured 0 and 0.33 mean (constant colours; one channel one step apart at 0): bound half a step.
+    EXPECT_LE(f.meanAbs, 0.5) << compare::describe(f);
+    EXPECT_LE(n.meanAbs, 0.5) << compare::describe(n);
+    EXPECT_GT(f.pixels, kSize * kSize / 2);
+    // The twin: strength 0 is the occlusion ignored, and misses the occluded oracle.
+    auto twin = band(expectedFull, none, 0, kSize);
+    EXPECT_GT(twin.meanAbs, 0.5) << compare::describe(twin);
+}
+
+TEST_F(GltfMaterials, EmissionAloneIsItsColourAfterTheToneMap) {
+    const glm::vec3 expected = toneMap(Tonemap::KhrPbrNeutral, 0.0f, glm::vec3(1.5f, 0.75f, 0.375f));
+    glm::vec3 bytes = emittedPixel("khr-pbr-neutral");
+    for (int c = 0; c < 3; ++c) {
+        const float want = float(toUnorm8(srgbEncode(expected[c])));
+        EXPECT_NEAR(bytes[c], want, 1.0f) << "channel " << c; // measured 0 steps apart
+    }
+}
+
+TEST_F(GltfMaterials, MustFailTwinEmissionWithoutTheToneMap) {
+    const glm::vec3 expected = toneMap(Tonemap::KhrPbrNeutral, 0.0f, glm::vec3(1.5f, 0.75f, 0.375f));
+    glm::vec3 bytes = emittedPixel("none");
+    float worst = 0.0f;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(bytes[c] - float(toUnorm8(srgbEncode(expected[c])))));
+    EXPECT_GT(worst, 1.0f);
+}
+
+} // namespace wrinkle::test
