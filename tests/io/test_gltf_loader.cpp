@@ -129,10 +129,17 @@ TEST(GltfLoader, OnlyTheTexturesTheDrawsReadAreDecoded) {
     ASSERT_TRUE(l.baseColor.image);
     EXPECT_EQ(l.baseColor.image->pixels, f.baseColor.image->pixels);
     EXPECT_EQ(l.metallic, 1.0f); // the factors alone: nothing averaged the texture in
-    // twin: the default options decode the normal map and average the metallic-roughness texture in
+    EXPECT_FALSE(l.metallicRoughness.image);
+    // twin: the default options decode the normal map and the metallic-roughness texture (per texel)
     ASSERT_TRUE(f.normal.image);
     EXPECT_EQ(f.normal.image->width, 2048);
-    EXPECT_LT(f.metallic, 1.0f);
+    ASSERT_TRUE(f.metallicRoughness.image);
+    EXPECT_EQ(f.metallicRoughness.image->width, 2048);
+    EXPECT_EQ(f.metallic, 1.0f); // per texel: the factor stays the factor
+    // the old rule (--metallic-roughness averaged) folds the texture's mean into the factor
+    GltfLoadOptions averaged;
+    averaged.perTexelMetallicRoughness = false;
+    EXPECT_LT(loadGltf(path, averaged).materials[0].metallic, 1.0f);
 }
 
 TEST(GltfLoader, MirrorTestKeepsSuppliedTangentsExactlyWithBothHandednesses) {
