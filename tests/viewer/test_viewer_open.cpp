@@ -50,18 +50,20 @@ TEST_F(ViewerOpen, AModelABrokenFileAndANormalMap) {
     ASSERT_TRUE(viewer.command("quit")) << viewer.output();
     EXPECT_EQ(viewer.wait(), 0) << viewer.output(); // 1 on any validation message, synchronization included
 
-    // Measured: 0.0 mean, 0 max each (the same scene through the same draw code).
-    auto opened = against(dir, "model", "--scene " + quoted(model), dir / "model.png");
+    // Measured: 0.0 mean, 0 max each (the same scene through the same draw code). The viewer keeps its BRDF
+    // (the sphere's Blinn-Phong) when it opens a file; `render` shades glTF files with Cook-Torrance by default.
+    auto opened = against(dir, "model", "--brdf blinn-phong --scene " + quoted(model), dir / "model.png");
     EXPECT_LE(opened.meanAbs, 0.05) << compare::describe(opened);
     auto kept = compare::compareImages(io::readImage8(dir / "model.png"), io::readImage8(dir / "after-broken.png"));
     EXPECT_EQ(kept.maxAbs, 0.0) << "the broken file changed the picture: " << compare::describe(kept);
-    auto mapped = against(dir, "normal", "--scene " + quoted(model) + " --normal " + quoted(normal), dir / "normal.png");
+    auto mapped = against(dir, "normal", "--brdf blinn-phong --scene " + quoted(model) + " --normal " + quoted(normal),
+                          dir / "normal.png");
     EXPECT_LE(mapped.meanAbs, 0.05) << compare::describe(mapped);
     // The twins: the model's screenshot is not the sphere it replaced (measured 20.1), nor the normal-mapped
     // one the model without the map (measured 11.5).
     auto sphere = against(dir, "sphere", "--scene sphere", dir / "model.png");
     EXPECT_GT(sphere.meanAbs, 0.5) << compare::describe(sphere);
-    auto unmapped = against(dir, "unmapped", "--scene " + quoted(model), dir / "normal.png");
+    auto unmapped = against(dir, "unmapped", "--brdf blinn-phong --scene " + quoted(model), dir / "normal.png");
     EXPECT_GT(unmapped.meanAbs, 0.5) << compare::describe(unmapped);
     std::printf("model %.3f, kept max %.0f, normal map %.3f; twins: sphere %.3f, without the map %.3f\n",
                 opened.meanAbs, kept.maxAbs, mapped.meanAbs, sphere.meanAbs, unmapped.meanAbs);
