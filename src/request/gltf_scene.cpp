@@ -124,7 +124,7 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
     std::string key = "gltf:" + std::to_string(options.decodeNormalTextures) + std::to_string(options.decodeMetallicRoughness) +
                       std::to_string(options.regenerateTangents) + std::to_string(int(options.tangentRule)) +
                       std::to_string(int(options.missingNormals)) + std::to_string(options.deformTangents) +
-                      std::to_string(options.exactNonRigidNodes) + ":" +
+                      std::to_string(options.exactNonRigidNodes) + std::to_string(options.perTexelMetallicRoughness) + ":" +
                       options.animation + ":" + (options.time ? std::to_string(*options.time) : "-") + ":" + path.string();
     std::shared_ptr<const io::GltfScene> loaded = assets.get<io::GltfScene>(key, [&] {
         auto scene = std::make_shared<io::GltfScene>(io::loadGltf(path, options));

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/render_request.h"
+#include "request/render_request.h"
 #include "compare/metrics.h"
 #include "core/reference_renderer.h"
 #include "core/srgb.h"
@@ -93,8 +93,8 @@ class GltfMaterials : public GpuTest {
                                          std::to_string(kSize) + "x" + std::to_string(kSize), "--eye", "0,0,3",
                                          "--target", "0,0,0", "--fov", "40"};
         argv.insert(argv.end(), extra.begin(), extra.end());
-        app::Args args(argv, app::renderSwitchNames(), app::renderOptionNames());
-        app::RenderRequest request = app::parseRenderRequest(args);
+        request::Args args(argv, request::renderSwitchNames(), request::renderOptionNames());
+        request::RenderRequest request = request::parseRenderRequest(args);
         return render(request.scene, request.settings, kSize, kSize);
     }
 

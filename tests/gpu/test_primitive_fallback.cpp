@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/render_request.h"
+#include "request/render_request.h"
 #include "compare/metrics.h"
 #include "gpu/gpu_fixture.h"
 #include "render/renderer.h"
@@ -45,8 +45,8 @@ std::vector<std::string> flags(const std::filesystem::path& file, const std::str
 class PrimitiveFallback : public GpuTest {
   protected:
     Image8 draw(const std::filesystem::path& file, const std::string& mode) {
-        app::Args args(flags(file, mode), app::renderSwitchNames(), app::renderOptionNames());
-        app::RenderRequest request = app::parseRenderRequest(args);
+        request::Args args(flags(file, mode), request::renderSwitchNames(), request::renderOptionNames());
+        request::RenderRequest request = request::parseRenderRequest(args);
         return render(request.scene, request.settings, kWidth, kHeight);
     }
     // The right half of the image: the quad without uvs.
