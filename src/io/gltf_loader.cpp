@@ -104,7 +104,10 @@ class SceneWalker {
                                                  "camera " + std::to_string(n.camera)));
             scene_.cameras.back().node = node;
         }
-        if (auto light = gltf::placeLight(model_, n, world, what, scene_.warnings)) scene_.lights.push_back(*light);
+        if (auto light = gltf::placeLight(model_, n, world, what, scene_.warnings)) {
+            scene_.lights.push_back(*light);
+            scene_.lightNodes.push_back(node);
+        }
         onPath_[std::size_t(node)] = true;
         for (int child : n.children) walk(child, world, depth + 1);
         onPath_[std::size_t(node)] = false;

@@ -141,6 +141,7 @@ struct GltfScene {
     std::vector<GltfDraw> draws;
     std::vector<GltfCamera> cameras; // camera nodes of the scene, in node-tree order
     std::vector<PunctualLight> lights; // KHR_lights_punctual lights placed by the scene's nodes, world space
+    std::vector<int> lightNodes;       // the node that places each light (an animated node moves it)
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; // world space, over all draws (zero when there are none)
     std::vector<std::string> warnings;          // one line each, without the file name
     std::shared_ptr<const GltfRig> rig;         // nodes, skins and animations, for posing again

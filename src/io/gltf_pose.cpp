@@ -82,6 +82,17 @@ void moveToWorldSpace(const GltfScene& scene, GltfDraw& draw) {
     draw.mirrored = false;
 }
 
+// KHR_lights_punctual: a light sits at its node's origin and shines down the node's -Z.
+void placeLights(GltfScene& scene, const std::vector<glm::mat4>& world) {
+    for (std::size_t i = 0; i < scene.lights.size() && i < scene.lightNodes.size(); ++i) {
+        const glm::mat4& m = world[std::size_t(scene.lightNodes[i])];
+        glm::vec3 direction = transformDirection(m, glm::vec3(0, 0, -1));
+        if (!(glm::length(direction) > 1e-12f)) continue; // the loader said why when it placed the light
+        scene.lights[i].position = transformPoint(m, glm::vec3(0.0f));
+        scene.lights[i].direction = glm::normalize(direction);
+    }
+}
+
 void placeCameras(GltfScene& scene, const std::vector<glm::mat4>& world) {
     for (GltfCamera& camera : scene.cameras) {
         if (camera.node < 0) continue;
@@ -159,6 +170,7 @@ void poseGltfScene(GltfScene& scene, int animation, float time, bool deformTange
                 moveToWorldSpace(scene, draw);
         }
         placeCameras(scene, world);
+        placeLights(scene, world);
     } catch (const Error& e) {
         throw Error(scene.path.string() + ": " + e.what());
     }

@@ -80,7 +80,8 @@ Camera sceneCamera(const Args& args, const io::GltfScene& gltf, float aspect, gl
 
 // The file's clips, posing the scene's objects from a copy of the loaded file (no reading again: gltf_pose.h;
 // the copy, since posing changes it and the loaded one may serve later requests).
-std::shared_ptr<const render::SceneAnimations> animationsOf(io::GltfScene gltf, bool deformTangents) {
+// `fileLights`: the scene is lit by the file's lights, which ride their nodes too.
+std::shared_ptr<const render::SceneAnimations> animationsOf(io::GltfScene gltf, bool deformTangents, bool fileLights) {
     auto animations = std::make_shared<render::SceneAnimations>();
     for (const Animation& a : gltf.rig->animations) {
         animations->names.push_back(a.name);
@@ -89,8 +90,10 @@ std::shared_ptr<const render::SceneAnimations> animationsOf(io::GltfScene gltf, 
     animations->current = gltf.animation;
     animations->time = gltf.time;
     auto file = std::make_shared<io::GltfScene>(std::move(gltf));
-    animations->pose = [file, deformTangents](render::Scene& scene, int index, float time) {
+    animations->pose = [file, deformTangents, fileLights](render::Scene& scene, int index, float time) {
         io::poseGltfScene(*file, index, time, deformTangents);
+        if (fileLights)
+            for (std::size_t i = 0; i < scene.lights.size() && i < file->lights.size(); ++i) scene.lights[i] = file->lights[i];
         for (render::SceneObject& object : scene.objects) {
             if (object.sourceDraw < 0) continue;
             const io::GltfDraw& draw = file->draws[std::size_t(object.sourceDraw)];
@@ -173,7 +176,8 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
                      "drawn in mode %s with their geometric normals, since this mode samples textures through uvs\n",
                      path.string().c_str(), withoutUvs.size(), list.c_str(), render::kFallbackMode);
     }
-    if (!gltf.rig->animations.empty()) scene.animations = animationsOf(gltf, !args.flag("unskinned-tangents"));
+    if (!gltf.rig->animations.empty())
+        scene.animations = animationsOf(gltf, !args.flag("unskinned-tangents"), !args.has("light") && !args.has("lights"));
     return scene;
 }
 

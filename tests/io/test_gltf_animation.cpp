@@ -142,7 +142,7 @@ TEST(GltfAnimation, MorphTargetBlendsAsTheTestBuildsIt) {
     }
 }
 
-// One node per interpolation (and a camera on the LINEAR one), translation x keyed 0 at t = 1 and 4 at t = 3 (CUBICSPLINE: out-tangent 3
+// One node per interpolation (and a camera and a light on the LINEAR one), translation x keyed 0 at t = 1 and 4 at t = 3 (CUBICSPLINE: out-tangent 3
 // at the first key, in-tangent 0 at the second). Hand values: STEP holds 0 until 3; LINEAR 2 at t = 2;
 // Hermite at u = 1/2 with dt = 2: (1/2) 0 + (1/8) 2*3 + (1/2) 4 - (1/8) 2*0 = 2.75; before t = 1 and after
 // t = 3 the end values hold.
@@ -161,6 +161,8 @@ TEST(GltfAnimation, EachInterpolationFromTheFileMatchesHandValues) {
         EXPECT_NEAR(scene.draws[2].model[3].x, s.cubic, 1e-3f);
         ASSERT_EQ(scene.cameras.size(), 1u);
         EXPECT_NEAR(scene.cameras[0].eye.x, s.linear, 1e-3f); // the camera rides its animated node
+        ASSERT_EQ(scene.lights.size(), 1u);
+        EXPECT_NEAR(scene.lights[0].position.x, s.linear, 1e-3f); // so does the light
     }
 }
 

@@ -120,7 +120,7 @@ inline std::filesystem::path writeMorphQuad(const std::filesystem::path& dir, co
 
 // Three nodes drawing the quad, each translated along x by one sampler: STEP, LINEAR, CUBICSPLINE, keyed
 // x = 0 at t = 1 and x = 4 at t = 3 (the cubic's out-tangent at the first key 3, in-tangent at the second 0);
-// the LINEAR node carries camera 0.
+// the LINEAR node carries camera 0 and point light 0.
 inline GltfBuilder interpolationBuilder() {
     QuadData q;
     GltfBuilder b;
@@ -129,6 +129,9 @@ inline GltfBuilder interpolationBuilder() {
                                    b.add(q.indices, 5125, "SCALAR"))});
     for (int n = 0; n < 3; ++n) b.node({{"mesh", 0}});
     b.doc()["nodes"][1]["camera"] = 0; // a camera on the LINEAR node follows it (§3.10: placed by its node)
+    b.doc()["nodes"][1]["extensions"] = {{"KHR_lights_punctual", {{"light", 0}}}}; // and so does a light
+    b.doc()["extensions"] = {{"KHR_lights_punctual", {{"lights", Json::array({Json{{"type", "point"}}})}}}};
+    b.doc()["extensionsUsed"] = Json::array({"KHR_lights_punctual"});
     b.doc()["cameras"] = Json::array({Json{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}});
     int times = b.floats({1, 3}, "SCALAR");
     int linear = b.floats({0, 0, 0, 4, 0, 0}, "VEC3");
