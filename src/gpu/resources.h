@@ -74,5 +74,8 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
 // Makes transfer writes into `buffer` visible to the host once the submission's fence has signalled: what
 // every readback (render target, screenshot) needs before the CPU reads the mapped memory.
 void bufferToHostBarrier(VkCommandBuffer cmd, VkBuffer buffer);
+// A global memory dependency (synchronization2): writes at srcStage/srcAccess before reads at dstStage/dstAccess.
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
 
 } // namespace wrinkle::gpu

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "core/error.h"
 #include "core/spaces.h"
@@ -54,20 +56,24 @@ bool poseDraw(const GltfScene& scene, GltfDraw& draw, const std::vector<NodePose
     const GltfRigNode& node = scene.rig->nodes[std::size_t(draw.node)];
     std::vector<float> weights = poses[std::size_t(draw.node)].weights; // extra ones were warned about at load
     weights.resize(std::min(weights.size(), deformation.targets.size()));
-    Mesh mesh = deformation.targets.empty() ? *primitive.mesh : morphMesh(*primitive.mesh, deformation.targets, weights);
+    // One copy of the vertices per pose: morphing writes a new mesh, skinning writes into another, and the
+    // winding is reversed in place (this runs every frame while the viewer plays an animation).
+    std::optional<Mesh> morphed;
+    if (!deformation.targets.empty()) morphed = morphMesh(*primitive.mesh, deformation.targets, weights);
+    const Mesh& unskinned = morphed ? *morphed : *primitive.mesh;
     bool skinned = deformation.skinned() && node.skin >= 0 && !scene.rig->skins[std::size_t(node.skin)].joints.empty();
     std::size_t mirroredVertices = 0;
-    if (skinned) {
-        const Mesh unskinned = mesh;
-        mesh = skinMesh(mesh, deformation.influences, jointMatrices(scene.rig->skins[std::size_t(node.skin)], world),
-                        &mirroredVertices);
-        if (!deformTangents)
-            for (std::size_t v = 0; v < mesh.vertices.size(); ++v) mesh.vertices[v].tangent = unskinned.vertices[v].tangent;
-    }
+    Mesh mesh = skinned ? skinMesh(unskinned, deformation.influences,
+                                   jointMatrices(scene.rig->skins[std::size_t(node.skin)], world), &mirroredVertices)
+                        : morphed ? std::move(*morphed) : unskinned;
+    if (skinned && !deformTangents)
+        for (std::size_t v = 0; v < mesh.vertices.size(); ++v) mesh.vertices[v].tangent = unskinned.vertices[v].tangent;
     draw.model = skinned ? glm::mat4(1.0f) : world[std::size_t(draw.node)];
     draw.mirrored = skinned ? 2 * mirroredVertices > mesh.vertices.size()
                             : glm::determinant(glm::mat3(draw.model)) < 0.0f;
-    draw.posed = std::make_shared<const Mesh>(draw.mirrored ? gltf::reversedWinding(mesh) : std::move(mesh));
+    if (draw.mirrored)
+        for (std::size_t t = 0; t < mesh.triangleCount(); ++t) std::swap(mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]);
+    draw.posed = std::make_shared<const Mesh>(std::move(mesh));
     return skinned;
 }
 

@@ -7,6 +7,7 @@
 #include "core/timings.h"
 #include "gpu/check.h"
 #include "gpu/pipeline.h"
+#include "gpu/resources.h"
 #include "gpu/texture.h"
 #include "render/renderer.h"
 #include "render/trace_geometry.h"
@@ -287,18 +288,6 @@ std::optional<std::string> TracePass::reloadShaders() {
 }
 
 namespace {
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    barrier.srcStageMask = srcStage;
-    barrier.srcAccessMask = srcAccess;
-    barrier.dstStageMask = dstStage;
-    barrier.dstAccessMask = dstAccess;
-    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dependency.memoryBarrierCount = 1;
-    dependency.pMemoryBarriers = &barrier;
-    vkCmdPipelineBarrier2(cmd, &dependency);
-}
 
 // What a progressive sum depends on: anything else seen restarts it.
 std::vector<unsigned char> viewSignature(const Scene& scene, const DrawSettings& settings, const abi::TraceUniforms& u) {
@@ -358,7 +347,7 @@ void TracePass::recordTrace(VkCommandBuffer cmd, const Scene& scene, const DrawS
     accumulated_ += dispatchSamples_;
     resolveScale_ = accumulated_ > 0 ? 1.0f / float(accumulated_) : 0.0f;
     if (dispatchSamples_ == 0) return; // converged: the resolve shows the sum as it is
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+    gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
@@ -371,14 +360,14 @@ void TracePass::recordTrace(VkCommandBuffer cmd, const Scene& scene, const DrawS
     // of a 32x32 view came out darker than 64).
     for (int chunk = first; chunk < accumulated_; chunk += WRINKLE_TRACE_SAMPLES_PER_DISPATCH) {
         if (chunk != first)
-            memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+            gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
         int32_t samples[2] = {chunk, std::min(WRINKLE_TRACE_SAMPLES_PER_DISPATCH, accumulated_ - chunk)};
         vkCmdPushConstants(cmd, tracePipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof samples, samples);
         vkCmdDispatch(cmd, (extent.width + group - 1) / group, (extent.height + group - 1) / group, 1);
     }
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+    gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
