@@ -14,5 +14,5 @@ if [ "${WRINKLE_SKIP_ASAN:-0}" != "1" ]; then
   scripts/build.sh asan
   # GPU tests run on lavapipe, whose LLVM JIT is not instrumented: ASan covers the CPU layers and the
   # bad-input corpus, where hostile files are parsed, and the image metrics (FLIP's SIMD row buffers).
-  ctest --preset asan -j "$jobs" -L 'core|io|badinput|compare'
+  scripts/ctest_asan.sh 'core|io|badinput|compare'
 fi
