@@ -92,6 +92,9 @@ endfunction()
 
 wrinkle_layer(wrinkle_core core glm::glm Threads::Threads)
 wrinkle_layer(wrinkle_io io wrinkle_core PNG::PNG PkgConfig::TURBOJPEG PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})
+# io's file families in their own folders: glTF (tinygltf documents -> meshes, materials, lights, rigs; the writer).
+file(GLOB gltf_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/gltf/*.cpp)
+target_sources(wrinkle_io PRIVATE ${gltf_sources})
 # OpenImageIO lives in a module loaded on first use (src/io/image_backend.h): linking it would cost every
 # process ~0.3 s of relocations across its 261 shared libraries before main().
 file(GLOB oiio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/oiio/*.cpp)

@@ -1,7 +1,7 @@
 // `wrinkle tangents`: bakes MikkTSpace's tangent frames (core/mikktspace.h; per triangle the lecture's
 // UVW^-1 x TriM) into a glTF file as TANGENT attributes (glTF 2.0 §3.7.2.1), so other viewers draw what
 // wrinkle draws, and what the normal maps were baked for.
-// The work is io/gltf_writer; this file is flags and the report line.
+// The work is io/gltf/writer; this file is flags and the report line.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -10,7 +10,7 @@
 
 #include "request/args.h"
 #include "app/commands.h"
-#include "io/gltf_writer.h"
+#include "io/gltf/writer.h"
 
 namespace wrinkle::app {
 namespace {

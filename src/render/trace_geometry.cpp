@@ -41,7 +41,7 @@ TraceScene makeTraceScene(const Scene& scene) {
         }
         const auto& idx = object.mesh->indices;
         for (std::size_t i = 0; i + 2 < idx.size(); i += 3) {
-            // A mirrored node's mesh comes with its winding already reversed (io/gltf_loader.cpp mirrorMesh).
+            // A mirrored node's mesh comes with its winding already reversed (io/gltf/loader.cpp mirrorMesh).
             out.triangles.push_back({{base + idx[i], base + idx[i + 1], base + idx[i + 2]}, materialIndex});
         }
     }

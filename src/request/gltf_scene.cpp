@@ -11,8 +11,8 @@
 #include "request/scene_builder.h"
 #include "core/error.h"
 #include "core/orbit_camera.h"
-#include "io/gltf_loader.h"
-#include "io/gltf_pose.h"
+#include "io/gltf/loader.h"
+#include "io/gltf/pose.h"
 #include "render/renderer.h"
 
 namespace wrinkle::request {
@@ -78,7 +78,7 @@ Camera sceneCamera(const Args& args, const io::GltfScene& gltf, float aspect, gl
     return camera;
 }
 
-// The file's clips, posing the scene's objects from a copy of the loaded file (no reading again: gltf_pose.h;
+// The file's clips, posing the scene's objects from a copy of the loaded file (no reading again: gltf/pose.h;
 // the copy, since posing changes it and the loaded one may serve later requests).
 // `fileLights`: the scene is lit by the file's lights, which ride their nodes too.
 std::shared_ptr<const render::SceneAnimations> animationsOf(io::GltfScene gltf, bool deformTangents, bool fileLights) {

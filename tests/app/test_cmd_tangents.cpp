@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/gltf_loader.h"
+#include "io/gltf/loader.h"
 #include "support/gltf_builder.h"
 #include "support/test_env.h"
 

@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "io/gltf_loader.h"
+#include "io/gltf/loader.h"
 #include "support/test_env.h"
 
 namespace wrinkle::io {

@@ -1,4 +1,4 @@
-// Per-frame cost of posing an animated glTF scene on the CPU (io/gltf_pose.h: animation sampling, node
+// Per-frame cost of posing an animated glTF scene on the CPU (io/gltf/pose.h: animation sampling, node
 // world matrices, morph and skin of positions, normals and tangents): the Khronos Fox (1728 vertices, 24
 // joints) and a synthetic 100k-vertex strip skinned to two bones, against its floor measured in the same
 // run — one copy of the same vertices (what any re-pose must at least write).
@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "io/gltf_loader.h"
-#include "io/gltf_pose.h"
+#include "io/gltf/loader.h"
+#include "io/gltf/pose.h"
 #include "support/gltf_rig_files.h"
 
 namespace {

@@ -10,8 +10,8 @@
 #include <cstring>
 
 #include "core/error.h"
-#include "io/gltf_loader.h"
-#include "io/gltf_writer.h"
+#include "io/gltf/loader.h"
+#include "io/gltf/writer.h"
 #include "io/image_io.h"
 
 namespace wrinkle::fuzz {

@@ -8,7 +8,7 @@
 
 #include <glm/glm.hpp>
 
-#include "io/gltf_loader.h"
+#include "io/gltf/loader.h"
 
 namespace wrinkle::test {
 

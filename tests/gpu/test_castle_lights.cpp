@@ -10,7 +10,7 @@
 #include "request/render_request.h"
 #include "compare/metrics.h"
 #include "gpu/gpu_fixture.h"
-#include "io/gltf_loader.h"
+#include "io/gltf/loader.h"
 #include "io/image_io.h"
 #include "render/modes.h"
 #include "support/test_env.h"

@@ -13,8 +13,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
-#include "io/gltf_loader.h"
-#include "io/gltf_pose.h"
+#include "io/gltf/loader.h"
+#include "io/gltf/pose.h"
 #include "support/gltf_builder.h"
 #include "support/gltf_rig_files.h"
 #include "support/test_env.h"

@@ -14,7 +14,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/error.h"
-#include "io/gltf_loader.h"
+#include "io/gltf/loader.h"
 #include "support/gltf_builder.h"
 #include "support/test_env.h"
 

@@ -18,7 +18,7 @@
 
 #include "core/mikktspace.h"
 #include "core/tangent_frames.h"
-#include "io/gltf_loader.h"
+#include "io/gltf/loader.h"
 #include "support/test_env.h"
 
 namespace wrinkle::io {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/mikktspace.h"
-#include "io/gltf_loader.h"
+#include "io/gltf/loader.h"
 #include "support/tangent_comparison.h"
 #include "support/test_env.h"
 

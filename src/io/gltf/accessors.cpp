@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "io/gltf_document.h"
+#include "io/gltf/document.h"
 
 namespace wrinkle::io::gltf {
 

@@ -2,4 +2,4 @@
 // with its warnings silenced by tinygltf_config.h: the project's -Wconversion/-Wshadow flags are for our
 // code, not a vendored header.
 #define TINYGLTF_IMPLEMENTATION
-#include "io/tinygltf_config.h"
+#include "io/gltf/tinygltf_config.h"

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/tinygltf_config.h"
+#include "io/gltf/tinygltf_config.h"
 
-#include "io/gltf_loader.h"
+#include "io/gltf/loader.h"
 
 namespace wrinkle::io::gltf {
 
@@ -37,7 +37,7 @@ struct Source {
 // unused are swapped for empty placeholders and listed in source.unavailableBuffers.
 tinygltf::Model readDocument(Source& source, std::vector<std::string>& warnings);
 
-// gltf_container.cpp: what readDocument checks and repairs before tinygltf parses.
+// gltf/container.cpp: what readDocument checks and repairs before tinygltf parses.
 using Json = nlohmann::json;
 struct GlbLayout {
     std::size_t binOffset = 0, binLength = 0; // the BIN chunk's data, binOffset 0 when there is none
@@ -57,7 +57,7 @@ bool replaceUnavailableBuffers(Source& source, Json& root, bool binary, bool has
 // Rewrites every float that holds an integer (1.0) as that integer. Returns whether anything changed.
 bool integralNumbersAsIntegers(Json& value);
 
-// Decodes an image kept encoded by readDocument into RGBA8 (gltf_images.cpp: PNG by png_codec.h, JPEG by
+// Decodes an image kept encoded by readDocument into RGBA8 (gltf/images.cpp: PNG by png_codec.h, JPEG by
 // jpeg_codec.h, from memory, limits checked from the header before the pixels are allocated).
 Image8 decodeImage(const Source& source, const tinygltf::Model& model, int imageIndex);
 

@@ -1,5 +1,5 @@
 // glTF 2.0 §3.7.3 (the node hierarchy), §3.7.3.3 (skins), §3.7.2.2 (morph targets) and §3.11 (animations):
-// what a loaded scene keeps of its file so that it can be posed at any time (gltf_pose.h) without reading
+// what a loaded scene keeps of its file so that it can be posed at any time (gltf/pose.h) without reading
 // the file again — the viewer plays an animation by re-posing, not by reloading.
 #pragma once
 

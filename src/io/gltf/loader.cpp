@@ -1,7 +1,7 @@
 // glTF 2.0 scenes (§3.5 scenes, §3.7.3 nodes and transforms, §3.10 cameras): the node tree walked from the
 // scene's roots, one model matrix per drawn primitive (the lecture's per-model matrix), cameras placed by
-// their nodes, and the pieces of gltf_convert.h assembled into a GltfScene.
-#include "io/gltf_loader.h"
+// their nodes, and the pieces of gltf/convert.h assembled into a GltfScene.
+#include "io/gltf/loader.h"
 
 #include <cmath>
 #include <map>
@@ -13,8 +13,8 @@
 #include "core/error.h"
 #include "core/timings.h"
 #include "core/spaces.h"
-#include "io/gltf_convert.h"
-#include "io/gltf_pose.h"
+#include "io/gltf/convert.h"
+#include "io/gltf/pose.h"
 
 namespace wrinkle::io {
 

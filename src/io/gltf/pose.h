@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "io/gltf_loader.h"
+#include "io/gltf/loader.h"
 
 namespace wrinkle::io {
 

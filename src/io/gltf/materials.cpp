@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/gltf_convert.h"
+#include "io/gltf/convert.h"
 
 namespace wrinkle::io::gltf {
 

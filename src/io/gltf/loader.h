@@ -18,7 +18,7 @@
 #include "core/mesh.h"
 #include "core/punctual_light.h"
 #include "core/tangent_frames.h"
-#include "io/gltf_rig.h"
+#include "io/gltf/rig.h"
 #include "io/image_io.h"
 
 namespace wrinkle::io {

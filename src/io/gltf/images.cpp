@@ -5,7 +5,7 @@
 #include <atomic>
 #include <thread>
 
-#include "io/gltf_convert.h"
+#include "io/gltf/convert.h"
 #include "io/jpeg_codec.h"
 #include "io/png_codec.h"
 

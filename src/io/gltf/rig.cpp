@@ -7,7 +7,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/error.h"
-#include "io/gltf_convert.h"
+#include "io/gltf/convert.h"
 
 namespace wrinkle::io::gltf {
 

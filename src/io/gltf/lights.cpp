@@ -3,7 +3,7 @@
 // property checked against the extension's schema; what does not fit is skipped with a warning.
 #include <cmath>
 
-#include "io/gltf_convert.h"
+#include "io/gltf/convert.h"
 
 namespace wrinkle::io::gltf {
 

@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "core/mikktspace.h"
 #include "core/tangent_frames.h"
-#include "io/gltf_convert.h"
+#include "io/gltf/convert.h"
 
 namespace wrinkle::io::gltf {
 

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <system_error>
 
-#include "io/gltf_document.h"
+#include "io/gltf/document.h"
 
 namespace wrinkle::io::gltf {
 

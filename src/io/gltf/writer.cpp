@@ -1,7 +1,7 @@
 // `wrinkle tangents` behind the command line: a glTF model written back through tinygltf with each drawn
 // primitive rebuilt from our Mesh (glTF 2.0 §3.7.2.1 attributes, TANGENT vec4 with w = +-1; §3.6 one
 // buffer; §4.4 GLB's single BIN chunk; §3.8 images stored in buffer views).
-#include "io/gltf_writer.h"
+#include "io/gltf/writer.h"
 
 #include <cstring>
 #include <fstream>
@@ -12,8 +12,8 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
-#include "io/gltf_convert.h"
-#include "io/gltf_document.h"
+#include "io/gltf/convert.h"
+#include "io/gltf/document.h"
 #include "io/jpeg_codec.h"
 #include "io/png_codec.h"
 

@@ -1,5 +1,5 @@
 // The one way src/io includes tinygltf: its image reader and writer are compiled out (OpenImageIO decodes,
-// through the image hook in gltf_document.cpp). Every translation unit must see the same defines, since
+// through the image hook in gltf/document.cpp). Every translation unit must see the same defines, since
 // they change the TinyGLTF class itself.
 #pragma once
 

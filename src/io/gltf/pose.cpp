@@ -1,6 +1,6 @@
 // glTF 2.0 §3.11 animations, §3.7.3.3 skins ("the joint matrices ... the transform of the skinned mesh node
 // MUST be ignored"), §3.7.2.2 morph targets (weights: the animation's, else the node's, else the mesh's).
-#include "io/gltf_pose.h"
+#include "io/gltf/pose.h"
 
 #include <algorithm>
 #include <charconv>
@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "core/spaces.h"
 #include "core/world_space_mesh.h"
-#include "io/gltf_convert.h"
+#include "io/gltf/convert.h"
 
 namespace wrinkle::io {
 

@@ -3,7 +3,7 @@
 // takes its source vertex's values, so the posed mesh deforms exactly as the file's would.
 #include <cmath>
 
-#include "io/gltf_convert.h"
+#include "io/gltf/convert.h"
 
 namespace wrinkle::io::gltf {
 

@@ -2,7 +2,7 @@
 // §3.8 images). tinygltf parses the JSON; what it would index without checking (an image's buffer view)
 // is checked first here, files are read through callbacks that refuse anything but regular files of
 // bounded size, and images are kept encoded until a drawn texture needs their pixels.
-#include "io/gltf_document.h"
+#include "io/gltf/document.h"
 
 #include <cstring>
 #include <memory>

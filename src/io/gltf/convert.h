@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "io/gltf_document.h"
+#include "io/gltf/document.h"
 
 namespace wrinkle::io::gltf {
 
@@ -27,13 +27,13 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
 bool isDeformable(const tinygltf::Primitive& primitive);
 
 // The skin influences and morph targets of a primitive, per converted vertex: `sourceVertex[v]` is the file's
-// vertex that converted vertex v came from; `vertexCount` the file's count (gltf_deform.cpp).
+// vertex that converted vertex v came from; `vertexCount` the file's count (gltf/deform.cpp).
 std::shared_ptr<const GltfDeformation> readDeformation(const Source& source, const tinygltf::Model& model,
                                                        const tinygltf::Primitive& primitive,
                                                        const std::vector<std::uint32_t>& sourceVertex,
                                                        std::size_t vertexCount, const std::string& what);
 
-// Nodes (rest poses, parents), skins and animations, checked (gltf_rig.cpp).
+// Nodes (rest poses, parents), skins and animations, checked (gltf/rig.cpp).
 std::shared_ptr<const GltfRig> readRig(const Source& source, const tinygltf::Model& model,
                                        std::vector<std::string>& warnings);
 
@@ -41,7 +41,7 @@ std::shared_ptr<const GltfRig> readRig(const Source& source, const tinygltf::Mod
 // mirroring transform reverses the winding, which back-face culling must see).
 Mesh reversedWinding(const Mesh& mesh);
 
-// Decodes each image once, within the total-pixel limit (gltf_images.cpp).
+// Decodes each image once, within the total-pixel limit (gltf/images.cpp).
 class ImageCache {
   public:
     ImageCache(const Source& source, const tinygltf::Model& model) : source_(source), model_(model) {}
@@ -71,7 +71,7 @@ std::vector<GltfMaterial> convertMaterials(const Source& source, const tinygltf:
 GltfScene sceneFromDocument(const Source& source, const tinygltf::Model& model, const GltfLoadOptions& options,
                             std::vector<std::string> warnings);
 
-// gltf_lights.cpp: the KHR_lights_punctual light `node` holds, placed by its world transform; nullopt when it
+// gltf/lights.cpp: the KHR_lights_punctual light `node` holds, placed by its world transform; nullopt when it
 // holds none or the light is unusable (a warning says why).
 std::optional<PunctualLight> placeLight(const tinygltf::Model& model, const tinygltf::Node& node,
                                         const glm::mat4& world, const std::string& what,
