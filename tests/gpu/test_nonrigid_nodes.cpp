@@ -84,7 +84,8 @@ class NonRigidNodes : public GpuTest {
 
     compare::Metrics versusBaked(const std::string& name, const glm::mat4& model, const std::string& mode,
                                  const std::string& nodeLighting) {
-        auto dir = outputDir("NonRigidNodes-" + name);
+        // One folder per lighting path: the exact test and its twin run in parallel under ctest -j.
+        auto dir = outputDir("NonRigidNodes-" + name + "-" + nodeLighting);
         Image8 baked = draw(sphereFile(dir, "baked", model, true), mode, "exact");
         Image8 noded = draw(sphereFile(dir, "node", model, false), mode, nodeLighting);
         io::writeImage(dir / "baked.png", baked);
