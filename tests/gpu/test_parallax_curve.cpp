@@ -1,8 +1,11 @@
 // Beyond the lecture: the README's parallax curve — each parallax mode's and plain normal mapping's error
 // against the exact displaced surface over view angle, and parallax occlusion mapping's over its layer count,
 // on the plane and on a sphere (parallax_error.csv in the test's output folder; scripts/parallax_curve.sh plots it).
-// A measurement, not a CI test (about a minute of lavapipe): DISABLED_, run by the script with
-// --gtest_also_run_disabled_tests. Its claims are still asserted when it runs.
+// A measurement, not a CI test: DISABLED_, run by the script with --gtest_also_run_disabled_tests (3.2 s on the
+// loaded 2-core machine: 2.2 s for 44 plane renders and 6 oracle images, 1.0 s for the sphere). CI already holds
+// its one claim point with bounds and must-fail twins (Parallax.At70Degrees...: 70 degrees, 4 layers, no offset
+// limit); the sweep's other points would add 7 % to the suite's time and no twin. Its claims are still asserted
+// when it runs.
 #include <cstdio>
 #include <fstream>
 
