@@ -1,6 +1,7 @@
 // CPU mip chains (see mip_chain.h): the box filter per rule, threaded across the rows of each level.
 #include "core/mip_chain.h"
 
+#include "core/half_float.h"
 #include "core/height_to_normal.h" // encodeNormal8: DESIGN.md "Normal-map texels"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 
 namespace wrinkle {
 
@@ -146,9 +148,12 @@ void filterRow8(const LevelPair& p, std::uint32_t y, MipRule rule) {
         filterTexel8(p, tapsAt(p.sourceWidth, x), ty, rule, out + std::size_t(x) * p.channels);
 }
 
+// Float texels (heights): the same footprint in float; Float16 decoded and rounded back per level.
+template <typename T>
 void filterRowFloat(const LevelPair& p, std::uint32_t y) {
-    const auto* src = reinterpret_cast<const float*>(p.source);
-    auto* out = reinterpret_cast<float*>(p.target) + std::size_t(y) * p.width * p.channels;
+    auto load = [](T v) { if constexpr (std::is_same_v<T, float>) return v; else return halfToFloat(v); };
+    const auto* src = reinterpret_cast<const T*>(p.source);
+    auto* out = reinterpret_cast<T*>(p.target) + std::size_t(y) * p.width * p.channels;
     Taps ty = tapsAt(p.sourceHeight, y);
     for (std::uint32_t x = 0; x < p.width; ++x) {
         Taps tx = tapsAt(p.sourceWidth, x);
@@ -158,8 +163,9 @@ void filterRowFloat(const LevelPair& p, std::uint32_t y) {
             for (std::uint32_t j = 0; j < ty.count; ++j)
                 for (std::uint32_t i = 0; i < tx.count; ++i)
                     sum += float(tx.weight[i] * ty.weight[j]) *
-                           src[(std::size_t(ty.first + j) * p.sourceWidth + tx.first + i) * p.channels + c];
-            out[std::size_t(x) * p.channels + c] = sum / total;
+                           load(src[(std::size_t(ty.first + j) * p.sourceWidth + tx.first + i) * p.channels + c]);
+            if constexpr (std::is_same_v<T, float>) out[std::size_t(x) * p.channels + c] = sum / total;
+            else out[std::size_t(x) * p.channels + c] = floatToHalf(sum / total);
         }
     }
 }
@@ -198,7 +204,8 @@ void checkArguments(std::span<std::byte> chain, const MipChainShape& shape, cons
 } // namespace
 
 std::size_t MipChainShape::bytesPerTexel() const {
-    return std::size_t(channels) * (texel == MipTexel::Unorm8 ? 1 : sizeof(float));
+    std::size_t bytes = texel == MipTexel::Unorm8 ? 1 : texel == MipTexel::Float16 ? 2 : 4;
+    return std::size_t(channels) * bytes;
 }
 
 std::uint32_t mipLevelCount(std::uint32_t width, std::uint32_t height) {
@@ -231,7 +238,9 @@ void buildMipChain(std::span<std::byte> chain, const MipChainShape& shape, const
         LevelPair pair{chain.data() + from.offset, from.width, from.height, chain.data() + to.offset, to.width,
                        to.height, shape.channels};
         if (shape.texel == MipTexel::Float32)
-            forRows(to.height, to.width, threads, [&](std::uint32_t y) { filterRowFloat(pair, y); });
+            forRows(to.height, to.width, threads, [&](std::uint32_t y) { filterRowFloat<float>(pair, y); });
+        else if (shape.texel == MipTexel::Float16)
+            forRows(to.height, to.width, threads, [&](std::uint32_t y) { filterRowFloat<std::uint16_t>(pair, y); });
         else
             forRows(to.height, to.width, threads, [&](std::uint32_t y) { filterRow8(pair, y, rule); });
     }

@@ -38,9 +38,10 @@ enum class MipRule {
     NormalRenormalised,
 };
 
-// How a texel's channels are stored. Normal rules need Unorm8 with at least 3 channels; Float32 takes Linear
-// and Colour (float colour is linear light already, so both are the plain box filter).
-enum class MipTexel { Unorm8, Float32 };
+// How a texel's channels are stored. Normal rules need Unorm8 with at least 3 channels; the float texels take
+// Linear and Colour (float colour is linear light already, so both are the plain box filter). Float16 levels
+// are filtered in float and rounded to the nearest half.
+enum class MipTexel { Unorm8, Float16, Float32 };
 
 struct MipChainShape {
     std::uint32_t width = 1;

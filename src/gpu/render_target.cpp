@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "core/half_float.h"
 
 namespace wrinkle::gpu {
 
@@ -12,33 +13,6 @@ VkFormat colorFormat(ColorEncoding encoding) {
 
 namespace {
 uint32_t bytesPerPixel(ColorEncoding encoding) { return encoding == ColorEncoding::Srgb8 ? 4 : 8; }
-
-// IEEE half -> float without a dependency: the readback of LinearHalf targets.
-float halfToFloat(uint16_t h) {
-    uint32_t sign = uint32_t(h & 0x8000u) << 16;
-    uint32_t exponent = (h >> 10) & 0x1fu;
-    uint32_t mantissa = h & 0x3ffu;
-    uint32_t bits;
-    if (exponent == 0) {
-        if (mantissa == 0) {
-            bits = sign;
-        } else { // subnormal: renormalise
-            exponent = 127 - 15 + 1;
-            while ((mantissa & 0x400u) == 0) {
-                mantissa <<= 1;
-                --exponent;
-            }
-            bits = sign | (exponent << 23) | ((mantissa & 0x3ffu) << 13);
-        }
-    } else if (exponent == 31) {
-        bits = sign | 0x7f800000u | (mantissa << 13);
-    } else {
-        bits = sign | ((exponent + 127 - 15) << 23) | (mantissa << 13);
-    }
-    float out;
-    std::memcpy(&out, &bits, sizeof out);
-    return out;
-}
 } // namespace
 
 void checkTargetSize(const Context& context, uint32_t width, uint32_t height) {

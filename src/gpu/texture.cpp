@@ -1,8 +1,9 @@
 #include "gpu/texture.h"
 
 #include <algorithm>
-#include <cmath>
+#include <bit>
 #include <cstring>
+#include <span>
 
 #include "core/error.h"
 #include "gpu/check.h"
@@ -10,13 +11,51 @@
 namespace wrinkle::gpu {
 
 namespace {
-constexpr VkFormatFeatureFlags kMipFeatures = VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
-                                             VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT;
-
 bool supports(const Context& context, VkFormat format, VkFormatFeatureFlags features) {
     VkFormatProperties props{};
     vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &props);
     return (props.optimalTilingFeatures & features) == features;
+}
+
+// How the CPU mip builder reads a format's texels; throws for a format it has no arithmetic for.
+MipChainShape mipShape(const TextureDesc& desc) {
+    MipChainShape shape{desc.width, desc.height, 4, MipTexel::Unorm8};
+    switch (desc.format) {
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_R8G8B8A8_SRGB: break;
+    case VK_FORMAT_R8_UNORM: shape.channels = 1; break;
+    case VK_FORMAT_R16_SFLOAT: shape = {desc.width, desc.height, 1, MipTexel::Float16}; break;
+    case VK_FORMAT_R32_SFLOAT: shape = {desc.width, desc.height, 1, MipTexel::Float32}; break;
+    case VK_FORMAT_R32G32B32A32_SFLOAT: shape.texel = MipTexel::Float32; break;
+    default: throw Error("no CPU mip chain for texture format " + std::to_string(int(desc.format)));
+    }
+    if (shape.bytesPerTexel() != desc.bytesPerTexel)
+        throw Error("texture format " + std::to_string(int(desc.format)) + " has " +
+                    std::to_string(shape.bytesPerTexel()) + " bytes a texel, not " + std::to_string(desc.bytesPerTexel));
+    return shape;
+}
+
+// The staging buffer the chain is built in. The builder reads each level back to filter the next, so it wants
+// host-cached memory (lavapipe's only kind); where a device has none, the chain is built in ordinary memory and
+// copied, rather than read back from write-combined memory.
+Buffer stagingForChain(const Context& context, std::span<const std::byte> level0, const MipChainShape& shape,
+                       const MipChainLayout& layout, MipRule rule) {
+    constexpr VkMemoryPropertyFlags kHost = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    VkPhysicalDeviceMemoryProperties memory{};
+    vkGetPhysicalDeviceMemoryProperties(context.physicalDevice(), &memory);
+    bool cached = false;
+    for (uint32_t i = 0; i < memory.memoryTypeCount; ++i)
+        cached = cached || (memory.memoryTypes[i].propertyFlags & (kHost | VK_MEMORY_PROPERTY_HOST_CACHED_BIT)) ==
+                               (kHost | VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
+    Buffer staging(context, layout.bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                   cached ? kHost | VK_MEMORY_PROPERTY_HOST_CACHED_BIT : kHost);
+    std::vector<std::byte> scratch(cached ? 0 : layout.bytes);
+    std::span<std::byte> chain = cached ? std::span(static_cast<std::byte*>(staging.map()), layout.bytes)
+                                        : std::span(scratch);
+    std::memcpy(chain.data(), level0.data(), level0.size());
+    if (layout.levels.size() > 1) buildMipChain(chain, shape, layout, rule);
+    if (!cached) std::memcpy(staging.map(), scratch.data(), layout.bytes);
+    return staging;
 }
 
 Handle<VkSampler> createSampler(const Context& context, const TextureDesc& desc, uint32_t mipLevels) {
@@ -41,47 +80,12 @@ Handle<VkSampler> createSampler(const Context& context, const TextureDesc& desc,
     return {sampler, [device](VkSampler s) { vkDestroySampler(device, s, nullptr); }};
 }
 
-void recordMipChain(VkCommandBuffer cmd, VkImage image, uint32_t width, uint32_t height, uint32_t levels) {
-    for (uint32_t level = 1; level < levels; ++level) {
-        imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                     {VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                      VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL},
-                     level - 1, 1);
-        int32_t srcW = int32_t(std::max(1u, width >> (level - 1))), srcH = int32_t(std::max(1u, height >> (level - 1)));
-        int32_t dstW = int32_t(std::max(1u, width >> level)), dstH = int32_t(std::max(1u, height >> level));
-        VkImageBlit2 region{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
-        region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
-        region.srcOffsets[1] = {srcW, srcH, 1};
-        region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-        region.dstOffsets[1] = {dstW, dstH, 1};
-        VkBlitImageInfo2 blit{VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2};
-        blit.srcImage = image;
-        blit.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        blit.dstImage = image;
-        blit.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-        blit.regionCount = 1;
-        blit.pRegions = &region;
-        blit.filter = VK_FILTER_LINEAR;
-        vkCmdBlitImage2(cmd, &blit);
-    }
-    // Every level but the last is now a transfer source; the last is still a transfer destination.
-    if (levels > 1)
-        imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                     {VK_PIPELINE_STAGE_2_BLIT_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                      VK_ACCESS_2_TRANSFER_READ_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-                     0, levels - 1);
-    imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                 {VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                  VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-                 levels - 1, 1);
-}
 } // namespace
 
 VkFormat heightTextureFormat(const Context& context) {
-    return supports(context, VK_FORMAT_R32_SFLOAT, kMipFeatures) ? VK_FORMAT_R32_SFLOAT : VK_FORMAT_R16_SFLOAT;
+    return supports(context, VK_FORMAT_R32_SFLOAT, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT)
+               ? VK_FORMAT_R32_SFLOAT
+               : VK_FORMAT_R16_SFLOAT;
 }
 
 void UploadBatch::add(Buffer staging, std::function<void(VkCommandBuffer)> record) {
@@ -111,31 +115,75 @@ Texture::Texture(const Context& context, const TextureDesc& desc, const void* te
     if (desc.width > limit || desc.height > limit)
         throw Error("texture " + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
                     " exceeds the device limit " + std::to_string(limit));
-    bool mipmaps = desc.mipmaps && supports(context, desc.format, kMipFeatures);
-    uint32_t levels = mipmaps ? uint32_t(std::floor(std::log2(double(std::max(desc.width, desc.height))))) + 1 : 1;
+    MipChainShape shape = desc.mipmaps ? mipShape(desc) : MipChainShape{desc.width, desc.height, 1, MipTexel::Unorm8};
+    if (!desc.mipmaps) shape.channels = int(desc.bytesPerTexel); // one level of bytes as they are
+    std::size_t texelAlignment = std::bit_ceil(std::max<std::size_t>(desc.bytesPerTexel, 4));
+    std::size_t alignment = std::max<std::size_t>(
+        {16, texelAlignment, std::bit_ceil(std::size_t(context.properties().limits.optimalBufferCopyOffsetAlignment))});
+    MipChainLayout layout = mipChainLayout(shape, alignment);
+    if (!desc.mipmaps) {
+        layout.levels.resize(1);
+        layout.bytes = layout.levels[0].bytes;
+    }
+    auto levels = uint32_t(layout.levels.size());
     image_ = Image(context, {desc.width, desc.height, levels, desc.format,
                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                 VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                 VK_IMAGE_USAGE_TRANSFER_SRC_BIT, // the source of readLevel
                              VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT});
-    std::size_t bytes = std::size_t(desc.width) * desc.height * desc.bytesPerTexel;
-    Buffer staging = makeHostBuffer(context, texels, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    Buffer staging = stagingForChain(
+        context, std::span(static_cast<const std::byte*>(texels), layout.levels[0].bytes), shape, layout, desc.mipRule);
+    std::vector<VkBufferImageCopy> regions;
+    for (uint32_t level = 0; level < levels; ++level) {
+        VkBufferImageCopy& region = regions.emplace_back();
+        region.bufferOffset = layout.levels[level].offset;
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+        region.imageExtent = {layout.levels[level].width, layout.levels[level].height, 1};
+    }
     VkBuffer source = staging.get();
     VkImage image = image_.get();
-    batch.add(std::move(staging), [source, image, desc, levels](VkCommandBuffer cmd) {
-        // Every level becomes a transfer destination for the copy *and* for the blits that write the mips:
-        // a barrier to COPY alone leaves the blits' writes unordered after the layout transition
-        // (SYNC-HAZARD-WRITE-AFTER-WRITE on vkCmdBlitImage2 under synchronization validation).
+    batch.add(std::move(staging), [source, image, regions](VkCommandBuffer cmd) {
         imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
-                     {VK_PIPELINE_STAGE_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT,
-                      VK_ACCESS_2_NONE, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL});
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {desc.width, desc.height, 1};
-        vkCmdCopyBufferToImage(cmd, source, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-        recordMipChain(cmd, image, desc.width, desc.height, levels);
+                     {VK_PIPELINE_STAGE_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
+                      VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL});
+        vkCmdCopyBufferToImage(cmd, source, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(regions.size()),
+                               regions.data());
+        // Sampled by the raster modes' fragment shaders and the ray tracers' compute shaders.
+        imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                     {VK_PIPELINE_STAGE_2_COPY_BIT,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
     });
     sampler_ = createSampler(context, desc, levels);
+}
+
+std::vector<std::byte> Texture::readLevel(const Context& context, uint32_t level) const {
+    if (level >= mipLevels()) throw Error("texture has no mip level " + std::to_string(level));
+    uint32_t width = std::max(1u, desc_.width >> level), height = std::max(1u, desc_.height >> level);
+    std::size_t bytes = std::size_t(width) * height * desc_.bytesPerTexel;
+    Buffer readback(context, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    VkImage image = image_.get();
+    context.submitAndWait([&](VkCommandBuffer cmd) {
+        imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                     {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
+                      VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL},
+                     level, 1);
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+        region.imageExtent = {width, height, 1};
+        vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.get(), 1, &region);
+        imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT,
+                     {VK_PIPELINE_STAGE_2_COPY_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE,
+                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+                     level, 1);
+        bufferToHostBarrier(cmd, readback.get());
+    });
+    std::vector<std::byte> out(bytes);
+    std::memcpy(out.data(), readback.map(), bytes);
+    return out;
 }
 
 Handle<VkSampler> createTrilinearSampler(const Context& context, VkSamplerAddressMode addressMode) {

@@ -1,4 +1,6 @@
-// Sampled 2D textures: upload, mipmaps generated on the GPU by a blit chain, trilinear + anisotropic sampler.
+// Sampled 2D textures: every mip level built on the CPU (core/mip_chain, a rule per texture) into one staging
+// buffer and uploaded by one copy; trilinear + anisotropic sampler. On lavapipe the GPU blit chain this replaced
+// cost ~240 ms of a 2048² model's upload, the CPU chain a few ms per texture (README "Performance").
 #pragma once
 
 #include <cstddef>
@@ -7,6 +9,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "core/mip_chain.h"
 #include "gpu/context.h"
 #include "gpu/resources.h"
 
@@ -20,6 +23,9 @@ struct TextureDesc {
     bool mipmaps = true;
     VkSamplerAddressMode addressMode = VK_SAMPLER_ADDRESS_MODE_REPEAT;
     bool linearFilter = true;
+    // What the texels are, so how the mips average them: Colour for _SRGB colour, NormalKeepLength for a normal
+    // map, Linear for other data. Ignored without mipmaps.
+    MipRule mipRule = MipRule::Linear;
 };
 
 // Uploads recorded into one command buffer and submitted together: a model with several textures costs
@@ -52,6 +58,8 @@ class Texture {
     VkSampler sampler() const { return sampler_; }
     uint32_t mipLevels() const { return image_.desc().mipLevels; }
     const TextureDesc& desc() const { return desc_; }
+    // A debug path for tests: the texels of mip `level` as the device holds them (one submit and wait).
+    std::vector<std::byte> readLevel(const Context& context, uint32_t level) const;
 
   private:
     TextureDesc desc_;
@@ -64,8 +72,8 @@ class Texture {
 // invocations, which in a compute shader are other pixels' rays (measured: an edge pixel read the 1x1 mip).
 Handle<VkSampler> createTrilinearSampler(const Context& context, VkSamplerAddressMode addressMode);
 
-// The float format heights are sampled from on this device: R32_SFLOAT when it can be filtered and
-// blitted, else R16_SFLOAT (filtering and blits of R16_SFLOAT are required by the Vulkan spec).
+// The float format heights are sampled from on this device: R32_SFLOAT when it can be filtered, else
+// R16_SFLOAT (its linear filtering is required by the Vulkan spec).
 VkFormat heightTextureFormat(const Context& context);
 
 } // namespace wrinkle::gpu

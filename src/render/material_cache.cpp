@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/half_float.h"
 #include "gpu/check.h"
 #include "gpu/pipeline.h"
 
@@ -12,31 +13,6 @@ namespace wrinkle::render {
 namespace {
 constexpr uint32_t kSetsPerPool = 128;
 constexpr uint32_t kBindings = 6; // shaders/lib/material.glsl and lib/gltf_material.glsl
-
-// float -> IEEE half, round to nearest even; heights are in [0, 1], so no overflow handling is needed
-// beyond clamping to the largest finite half.
-uint16_t floatToHalf(float value) {
-    uint32_t bits;
-    std::memcpy(&bits, &value, sizeof bits);
-    uint32_t sign = (bits >> 16) & 0x8000u;
-    int32_t exponent = int32_t((bits >> 23) & 0xffu) - 127 + 15;
-    uint32_t mantissa = bits & 0x7fffffu;
-    if (exponent <= 0) { // subnormal half (or zero)
-        if (exponent < -10) return uint16_t(sign);
-        mantissa |= 0x800000u;
-        uint32_t shift = uint32_t(14 - exponent);
-        uint32_t half = mantissa >> shift;
-        uint32_t rest = mantissa & ((1u << shift) - 1);
-        uint32_t halfway = 1u << (shift - 1);
-        if (rest > halfway || (rest == halfway && (half & 1u))) ++half;
-        return uint16_t(sign | half);
-    }
-    if (exponent >= 31) return uint16_t(sign | 0x7bffu);
-    uint32_t half = sign | (uint32_t(exponent) << 10) | (mantissa >> 13);
-    uint32_t rest = mantissa & 0x1fffu;
-    if (rest > 0x1000u || (rest == 0x1000u && (half & 1u))) ++half;
-    return uint16_t(half);
-}
 } // namespace
 
 MaterialCache::MaterialCache(const gpu::Context& context) : context_(context) {
@@ -64,6 +40,7 @@ const gpu::Texture& MaterialCache::texture(const void* key, Kind kind, const Mat
         desc.width = uint32_t(image->width);
         desc.height = uint32_t(image->height);
         desc.format = gpu::heightTextureFormat(context_);
+        desc.mipRule = MipRule::Linear;
         // One channel of heights, converted to the device's float format.
         std::size_t count = std::size_t(image->width) * image->height;
         if (desc.format == VK_FORMAT_R32_SFLOAT) {
@@ -83,7 +60,10 @@ const gpu::Texture& MaterialCache::texture(const void* key, Kind kind, const Mat
                                               std::to_string(image->channels) + " channels)");
         desc.width = uint32_t(image->width);
         desc.height = uint32_t(image->height);
-        desc.format = kind == Kind::Normal ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB;
+        bool colour = kind == Kind::BaseColor || kind == Kind::NormalAsSrgb;
+        desc.format = colour ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+        // The srgb-normalmap variant treats the normal map as colour all the way, its mips included.
+        desc.mipRule = colour ? MipRule::Colour : kind == Kind::Normal ? MipRule::NormalKeepLength : MipRule::Linear;
         texture = gpu::Texture(context_, desc, image->pixels.data(), uploads);
     }
     return textures_.emplace(std::make_tuple(key, kind, maps.clampToEdge), std::move(texture)).first->second;
@@ -150,8 +130,8 @@ void MaterialCache::prepare(const MaterialMaps& maps, bool normalAsSrgb, gpu::Up
         &texture(base, Kind::BaseColor, maps, uploads),
         &texture(normal, normalAsSrgb ? Kind::NormalAsSrgb : Kind::Normal, maps, uploads),
         &texture(height, Kind::Height, maps, uploads),
-        &texture(std::get<3>(key), Kind::Normal, maps, uploads),    // data: UNORM
-        &texture(std::get<4>(key), Kind::Normal, maps, uploads),    // data: UNORM
+        &texture(std::get<3>(key), Kind::Data, maps, uploads),      // metallic-roughness: UNORM
+        &texture(std::get<4>(key), Kind::Data, maps, uploads),      // occlusion: UNORM
         &texture(std::get<5>(key), Kind::BaseColor, maps, uploads)}; // colour: sRGB
     VkDescriptorSet set = allocateSet();
     VkDescriptorImageInfo infos[kBindings];

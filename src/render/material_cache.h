@@ -32,7 +32,10 @@ class MaterialCache {
     std::array<VkDescriptorImageInfo, 2> preparedImages(const MaterialMaps& maps, bool normalAsSrgb) const;
 
   private:
-    enum class Kind { BaseColor, Normal, NormalAsSrgb, Height };
+    // What a texture holds, so its format and mip rule: colour (base colour, emissive: sRGB, Colour), a normal map
+    // (UNORM, NormalKeepLength), the normal map as colour (the srgb-normalmap variant), other data
+    // (metallic-roughness, occlusion: UNORM, Linear), heights (float, Linear).
+    enum class Kind { BaseColor, Normal, NormalAsSrgb, Data, Height };
     // base, normal, height, metallic-roughness, occlusion, emissive; normal as sRGB; clamp to edge
     using SetKey = std::tuple<const void*, const void*, const void*, const void*, const void*, const void*, bool, bool>;
     SetKey setKey(const MaterialMaps& maps, bool normalAsSrgb) const;

@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <stdexcept>
 
+#include "core/half_float.h"
 #include "core/height_to_normal.h"
 #include "core/mip_chain.h"
 #include "core/srgb.h"
@@ -138,6 +140,28 @@ TEST(MipChain, FloatHeightsUseTheSameFootprint) {
     ASSERT_EQ(chain.size(), 2u);
     EXPECT_FLOAT_EQ(chain[1].at(0, 0), 0.4f); // (0 + 0.3 + 0.9) / 3
     EXPECT_THROW(mipChain(base, MipRule::NormalKeepLength), std::invalid_argument);
+}
+
+TEST(MipChain, HalfFloatHeightsRoundToTheNearestHalf) {
+    // 3x1 halves 0, 0.25, 1 -> (0 + 0.25 + 1) / 3 = 0.41667, whose nearest half is 1707/4096 = 0.416748
+    // (halves in [0.25, 0.5) are 1/4096 apart; 0.41667 * 4096 = 1706.67).
+    MipChainShape shape{3, 1, 1, MipTexel::Float16};
+    MipChainLayout layout = mipChainLayout(shape);
+    std::vector<std::byte> chain(layout.bytes);
+    std::uint16_t base[3] = {floatToHalf(0.0f), floatToHalf(0.25f), floatToHalf(1.0f)};
+    std::memcpy(chain.data(), base, sizeof base);
+    buildMipChain(chain, shape, layout, MipRule::Linear);
+    std::uint16_t level1;
+    std::memcpy(&level1, chain.data() + layout.levels[1].offset, 2);
+    EXPECT_EQ(halfToFloat(level1), 1707.0f / 4096.0f);
+    // Must-fail twin: the same bytes read as 8-bit data are filtered per byte and miss it.
+    std::vector<std::byte> bytes(mipChainLayout({6, 1, 1, MipTexel::Unorm8}).bytes);
+    std::memcpy(bytes.data(), base, sizeof base);
+    MipChainShape asBytes{6, 1, 1, MipTexel::Unorm8};
+    buildMipChain(bytes, asBytes, mipChainLayout(asBytes), MipRule::Linear);
+    std::uint16_t misread;
+    std::memcpy(&misread, bytes.data() + mipChainLayout(asBytes).levels[1].offset, 2);
+    EXPECT_NE(halfToFloat(misread), 1707.0f / 4096.0f);
 }
 
 // A checker of two normals tilted 36.87 degrees apart from +z either way along x: n = (+-0.6, 0, 0.8), encoded
