@@ -103,6 +103,18 @@ void filterTexel8(const LevelPair& p, const Taps& tx, const Taps& ty, MipRule ru
     }
 }
 
+// (a + b + c + d + 2) / 4 per byte of a row, for `Channels` channels (0: `channels`, known only at run time).
+template <int Channels>
+void averageRowEven8(const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_t* out, std::uint32_t width,
+                     int channels = Channels) {
+    const std::size_t ch = Channels > 0 ? std::size_t(Channels) : std::size_t(channels);
+    for (std::size_t x = 0; x < width; ++x)
+        for (std::size_t c = 0; c < ch; ++c) {
+            std::size_t a = 2 * x * ch + c;
+            out[x * ch + c] = std::uint8_t((r0[a] + r0[a + ch] + r1[a] + r1[a + ch] + 2u) >> 2);
+        }
+}
+
 // The common case, both axes even (every level of a power-of-two texture): four texels of weight 1/4.
 void filterRowEven8(const LevelPair& p, std::uint32_t y, MipRule rule) {
     const auto* src = reinterpret_cast<const std::uint8_t*>(p.source);
@@ -111,13 +123,8 @@ void filterRowEven8(const LevelPair& p, std::uint32_t y, MipRule rule) {
     auto* out = reinterpret_cast<std::uint8_t*>(p.target) + std::size_t(y) * p.width * p.channels;
     const int ch = p.channels;
     if (rule == MipRule::Linear || rule == MipRule::NormalKeepLength) {
-        for (std::size_t x = 0; x < p.width; ++x)
-            for (int c = 0; c < ch; ++c) {
-                std::size_t a = 2 * x * std::size_t(ch) + std::size_t(c);
-                out[x * std::size_t(ch) + std::size_t(c)] =
-                    std::uint8_t((r0[a] + r0[a + ch] + r1[a] + r1[a + ch] + 2u) >> 2);
-            }
-        return;
+        if (ch == 4) return averageRowEven8<4>(r0, r1, out, p.width); // a constant stride: vectorised
+        return averageRowEven8<0>(r0, r1, out, p.width, ch);
     }
     Taps two{0, 2, {1, 1, 0}, 2};
     for (std::uint32_t x = 0; x < p.width; ++x) {

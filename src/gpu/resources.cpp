@@ -1,12 +1,38 @@
 #include "gpu/resources.h"
 
+#include <cstdint>
 #include <cstring>
+
+#include <sys/mman.h>
 
 #include "gpu/check.h"
 
 namespace wrinkle::gpu {
 
 namespace {
+// Large host-visible allocations (on lavapipe every one: textures, their staging buffers, readbacks) are advised
+// to use transparent huge pages, which this machine kind gives only on request (THP "madvise"): a 2048² texture's
+// 21 MiB then faults in about a dozen pages instead of 5,400, each fault costing a memcg charge and a zeroing.
+// Mapping memory bound to an image is allowed; nothing is read or written through it here. madvise fails
+// harmlessly (EINVAL) where the mapping is not ordinary anonymous memory, such as a GPU's BAR window.
+void adviseHugePages(const Context& context, VkDeviceMemory memory, const VkMemoryAllocateInfo& info) {
+#ifdef MADV_HUGEPAGE
+    constexpr VkDeviceSize kHugePage = 2u << 20;
+    if (info.allocationSize < 2 * kHugePage) return;
+    VkPhysicalDeviceMemoryProperties properties{};
+    vkGetPhysicalDeviceMemoryProperties(context.physicalDevice(), &properties);
+    if (!(properties.memoryTypes[info.memoryTypeIndex].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT)) return;
+    void* mapped = nullptr;
+    if (vkMapMemory(context.device(), memory, 0, VK_WHOLE_SIZE, 0, &mapped) != VK_SUCCESS) return;
+    auto begin = (reinterpret_cast<std::uintptr_t>(mapped) + kHugePage - 1) & ~std::uintptr_t(kHugePage - 1);
+    auto end = (reinterpret_cast<std::uintptr_t>(mapped) + info.allocationSize) & ~std::uintptr_t(kHugePage - 1);
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    vkUnmapMemory(context.device(), memory);
+#else
+    (void)context, (void)memory, (void)info;
+#endif
+}
+
 Handle<VkDeviceMemory> allocate(const Context& context, const VkMemoryRequirements& requirements,
                                 VkMemoryPropertyFlags properties) {
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
@@ -14,6 +40,7 @@ Handle<VkDeviceMemory> allocate(const Context& context, const VkMemoryRequiremen
     info.memoryTypeIndex = context.memoryType(requirements.memoryTypeBits, properties);
     VkDeviceMemory memory = VK_NULL_HANDLE;
     WRINKLE_VK(vkAllocateMemory(context.device(), &info, nullptr, &memory));
+    adviseHugePages(context, memory, info);
     VkDevice device = context.device();
     return {memory, [device](VkDeviceMemory m) { vkFreeMemory(device, m, nullptr); }};
 }
