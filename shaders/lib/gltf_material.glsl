@@ -8,6 +8,7 @@
 
 #include "uniforms.h"
 #include "lights.glsl"
+#include "material.glsl"
 
 layout(set = 1, binding = 3) uniform sampler2D metallicRoughnessMap; // _UNORM data: G roughness, B metallic
 layout(set = 1, binding = 4) uniform sampler2D occlusionMap;         // _UNORM data: R
@@ -15,7 +16,7 @@ layout(set = 1, binding = 5) uniform sampler2D emissiveMap;          // _SRGB: s
 
 void applyMetallicRoughness(inout SurfaceParams s, vec2 uv) {
 #ifdef GLTF_MATERIAL_MAPS
-    vec4 mr = texture(metallicRoughnessMap, uv);
+    vec4 mr = texture(metallicRoughnessMap, textureUv(WRINKLE_SLOT_METALLIC_ROUGHNESS, uv));
     s.metallic *= mr.b;
     s.roughness = max(s.roughness * mr.g, 0.02); // the floor the CPU side gives the factor
 #endif
@@ -23,7 +24,7 @@ void applyMetallicRoughness(inout SurfaceParams s, vec2 uv) {
 
 float materialOcclusion(vec2 uv) {
 #ifdef GLTF_MATERIAL_MAPS
-    return 1.0 + object.emission.w * (texture(occlusionMap, uv).r - 1.0);
+    return 1.0 + object.emission.w * (texture(occlusionMap, textureUv(WRINKLE_SLOT_OCCLUSION, uv)).r - 1.0);
 #else
     return 1.0;
 #endif
@@ -31,7 +32,7 @@ float materialOcclusion(vec2 uv) {
 
 vec3 materialEmission(vec2 uv) {
 #ifdef GLTF_MATERIAL_MAPS
-    return object.emission.rgb * texture(emissiveMap, uv).rgb;
+    return object.emission.rgb * texture(emissiveMap, textureUv(WRINKLE_SLOT_EMISSIVE, uv)).rgb;
 #else
     return object.emission.rgb;
 #endif

@@ -10,12 +10,19 @@ layout(set = 1, binding = 0) uniform sampler2D baseColorMap; // _SRGB: sampling 
 layout(set = 1, binding = 1) uniform sampler2D normalMap;    // _UNORM: texel c in [0,1], n = c * 2 - 1
 layout(set = 1, binding = 2) uniform sampler2D heightMap;    // float: height in [0,1], white = high
 
+// KHR_texture_transform: the uv a texture slot (WRINKLE_SLOT_*) reads, u' = row0 . (u, v, 1), v' = row1 . (u, v, 1)
+// (core/texture_transform.h); the identity unless a glTF file asks for more.
+vec2 textureUv(int slot, vec2 uv) {
+    vec3 p = vec3(uv, 1.0);
+    return vec2(dot(object.uvTransforms[2 * slot].xyz, p), dot(object.uvTransforms[2 * slot + 1].xyz, p));
+}
+
 // HAS_BASE_TEXTURE is a define per pipeline: llvmpipe evaluates both sides of a branch, so a texture read
 // behind a uniform flag would cost every untextured fragment a sample.
 vec4 materialBaseColor(vec2 uv) {
     vec4 c = object.baseColor;
 #ifdef HAS_BASE_TEXTURE
-    c *= texture(baseColorMap, uv);
+    c *= texture(baseColorMap, textureUv(WRINKLE_SLOT_BASE_COLOR, uv));
 #endif
     return c;
 }
@@ -33,8 +40,15 @@ void applyAlphaMask(float alpha) {
 
 // Slide "Normal Mapping in object/tangent space": sample the compressed normal and uncompress it,
 // n = c * 2 - 1, with glTF's normal scale on x and y. Green is +Y (OpenGL / glTF convention).
+// Under KHR_texture_transform the texel is written in the frame of the transformed uvs: its x and y are
+// turned back into the mesh's T, B (a rotation by r turns that frame by -r), so the map lights from the side
+// its author drew; the named wrong way keeps the texel's x, y on T, B.
 vec3 sampleTangentNormal(vec2 uv) {
-    return decodeTangentNormal(texture(normalMap, uv).rgb, object.maps.x);
+    vec3 n = decodeTangentNormal(texture(normalMap, textureUv(WRINKLE_SLOT_NORMAL, uv)).rgb, object.maps.x);
+#ifndef VARIANT_UNROTATED_NORMAL_FRAME
+    n.xy = mat2(object.normalFrame.xy, object.normalFrame.zw) * n.xy;
+#endif
+    return n;
 }
 
 // Slide "Bump Mapping": look into the height map at the surface position and its neighbours and estimate

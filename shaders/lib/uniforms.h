@@ -20,6 +20,14 @@
 #define WRINKLE_LIGHT_DIRECTIONAL 2
 #define WRINKLE_LIGHT_LECTURE 3
 
+// A material's texture slots, each with its own KHR_texture_transform (ObjectUniforms::uvTransforms).
+#define WRINKLE_SLOT_BASE_COLOR 0
+#define WRINKLE_SLOT_NORMAL 1
+#define WRINKLE_SLOT_METALLIC_ROUGHNESS 2
+#define WRINKLE_SLOT_OCCLUSION 3
+#define WRINKLE_SLOT_EMISSIVE 4
+#define WRINKLE_TEXTURE_SLOTS 5
+
 // Per draw (one object): bound with a dynamic offset at set 0, binding 0.
 WRINKLE_BLOCK(ObjectUniforms, 0, 0) {
     mat4 modelViewProjection; // model -> Vulkan clip
@@ -40,6 +48,12 @@ WRINKLE_BLOCK(ObjectUniforms, 0, 0) {
     vec4 lightRadiances[WRINKLE_MAX_LIGHTS]; // rgb: colour x intensity (cd, lux or radiance); w: WRINKLE_LIGHT_* type
     vec4 lightSpots[WRINKLE_MAX_LIGHTS];     // xyz: unit spot direction (where the light travels); w: range, world units (0: none)
     vec4 lightCones[WRINKLE_MAX_LIGHTS];     // x: spot scale 1 / (cos inner - cos outer), y: offset -cos(outer) * scale
+    // Per texture slot (WRINKLE_SLOT_*), rows 2s and 2s + 1: KHR_texture_transform's affine uv map,
+    // u' = dot(row0.xyz, (u, v, 1)), v' = dot(row1.xyz, (u, v, 1)) (core/texture_transform.h); row0.w: the
+    // TEXCOORD set the slot reads.
+    vec4 uvTransforms[2 * WRINKLE_TEXTURE_SLOTS];
+    // The normal texture's frame in the mesh's (T, B), moved by its transform: columns (x, y) and (z, w).
+    vec4 normalFrame;
 }
 WRINKLE_BLOCK_END(object)
 

@@ -73,6 +73,8 @@ const std::vector<VariantInfo>& variants() {
     const std::vector<std::string> normalMapped = {"normalmap-object", "normalmap-tangent", "debug-normalmap-texel"};
     std::vector<std::string> framed = {"bump", "normalmap-object", "normalmap-tangent"};
     framed.insert(framed.end(), parallax.begin(), parallax.end());
+    std::vector<std::string> textureFramed = {"normalmap-object", "normalmap-tangent"}; // sampleTangentNormal
+    textureFramed.insert(textureFramed.end(), parallax.begin(), parallax.end());
     const std::vector<std::string> traced = {"raytrace"};
     const std::vector<std::string> pathTraced = {"pathtrace"};
     static const std::vector<VariantInfo> table = {
@@ -85,6 +87,8 @@ const std::vector<VariantInfo>& variants() {
         {"flip-green", "VARIANT_FLIP_GREEN", framed, "green = +Y (OpenGL / glTF) — read the map's convention"},
         {"ignore-handedness", "VARIANT_IGNORE_HANDEDNESS", framed,
          "bitangent = cross(N, T) * w — mirrored UVs need the handedness"},
+        {"unrotated-normal-frame", "VARIANT_UNROTATED_NORMAL_FRAME", textureFramed,
+         "KHR_texture_transform turns the normal texture's frame with its uvs: turn the texel back to T, B"},
         // The ray tracers' own switches, real variants so that the oracle tests have twins that run the mode.
         {"no-shadows", "VARIANT_NO_SHADOWS", traced, "a hit sees a light only when nothing lies between them"},
         {"ignore-normalmap", "VARIANT_IGNORE_NORMALMAP", traced,

@@ -37,6 +37,18 @@ void setLight(ObjectUniforms& u, int i, const PunctualLight& light, const glm::m
     u.lightSpots[i] = glm::vec4(spot, light.range);
     u.lightCones[i] = glm::vec4(spotScaleOffset(light.innerConeAngle, light.outerConeAngle), 0.0f, 0.0f);
 }
+// KHR_texture_transform per slot, and the normal texture's frame that turns with its uvs.
+void setTextureTransforms(ObjectUniforms& u, const MaterialMaps& maps) {
+    static_assert(std::tuple_size_v<decltype(maps.uvTransforms)> == WRINKLE_TEXTURE_SLOTS);
+    for (int slot = 0; slot < WRINKLE_TEXTURE_SLOTS; ++slot) {
+        glm::vec3 rowU, rowV;
+        maps.uvTransforms[std::size_t(slot)].rows(rowU, rowV);
+        u.uvTransforms[2 * slot] = glm::vec4(rowU, 0.0f);
+        u.uvTransforms[2 * slot + 1] = glm::vec4(rowV, 0.0f);
+    }
+    const glm::mat2 frame = maps.uvTransforms[WRINKLE_SLOT_NORMAL].normalFrame();
+    u.normalFrame = glm::vec4(frame[0], frame[1]);
+}
 } // namespace
 
 ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, float aspect,
@@ -61,6 +73,7 @@ ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, flo
     const float worldPerModel = std::cbrt(std::abs(glm::determinant(glm::mat3(object.model))));
     u.display = glm::vec4(std::exp2(scene.exposureEv), worldPerModel, 0.0f, 0.0f);
     u.emission = glm::vec4(object.emissive, object.occlusionStrength);
+    setTextureTransforms(u, object.maps);
     return u;
 }
 

@@ -3,6 +3,7 @@
 // Slide "Space Transforms": lights and camera in world space, vertices and normals in model space.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -16,6 +17,7 @@
 #include "core/height_to_normal.h"
 #include "core/mesh.h"
 #include "core/punctual_light.h"
+#include "core/texture_transform.h"
 #include "core/tonemap.h"
 
 namespace wrinkle::render {
@@ -43,6 +45,9 @@ struct MaterialMaps {
     std::shared_ptr<const Image8> metallicRoughness; // RGBA8 data: G roughness, B metallic (times the factors)
     std::shared_ptr<const Image8> occlusion;         // RGBA8 data: R, on the ambient light only
     std::shared_ptr<const Image8> emissive;          // RGBA8, sRGB-encoded colour (times emissive below)
+    // KHR_texture_transform per slot (WRINKLE_SLOT_* of shaders/lib/uniforms.h): base colour, normal,
+    // metallic-roughness, occlusion, emissive. Identity for everything but a glTF file that asks.
+    std::array<TextureTransform, 5> uvTransforms{};
     bool hasGltfMaps() const { return metallicRoughness || occlusion || emissive; }
 };
 

@@ -45,6 +45,8 @@ render::SceneObject objectFor(const io::GltfScene& gltf, const io::GltfDraw& dra
     object.maps.occlusion = m.occlusion.image;
     object.maps.emissive = m.emissive.image;
     object.emissive = m.emissiveFactor;
+    object.maps.uvTransforms = {m.baseColor.transform, m.normal.transform, m.metallicRoughness.transform,
+                                m.occlusion.transform, m.emissive.transform};
     object.occlusionStrength = m.occlusionStrength;
     object.unlit = m.unlit;
     object.doubleSided = m.doubleSided;
@@ -124,10 +126,12 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
     options.perTexelMetallicRoughness =
         args.getChoice("metallic-roughness", "per-texel", {"per-texel", "averaged"}) == "per-texel";
     options.exactNonRigidNodes = args.getChoice("node-lighting", "exact", {"exact", "model-space"}) == "exact";
+    options.textureTransforms = args.getChoice("texture-transform", "spec", {"spec", "ignored"}) == "spec";
     std::string key = "gltf:" + std::to_string(options.decodeNormalTextures) + std::to_string(options.decodeMetallicRoughness) +
                       std::to_string(options.regenerateTangents) + std::to_string(int(options.tangentRule)) +
                       std::to_string(int(options.missingNormals)) + std::to_string(options.deformTangents) +
-                      std::to_string(options.exactNonRigidNodes) + std::to_string(options.perTexelMetallicRoughness) + ":" +
+                      std::to_string(options.exactNonRigidNodes) + std::to_string(options.perTexelMetallicRoughness) +
+                      std::to_string(options.textureTransforms) + ":" +
                       options.animation + ":" + (options.time ? std::to_string(*options.time) : "-") + ":" + path.string();
     std::shared_ptr<const io::GltfScene> loaded = assets.get<io::GltfScene>(key, [&] {
         auto scene = std::make_shared<io::GltfScene>(io::loadGltf(path, options));

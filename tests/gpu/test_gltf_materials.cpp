@@ -16,7 +16,7 @@
 #include "core/tonemap.h"
 #include "gpu/gpu_fixture.h"
 #include "io/image_io.h"
-#include "support/gltf_builder.h"
+#include "support/gltf_quad.h"
 #include "support/test_env.h"
 
 namespace wrinkle::test {
@@ -28,27 +28,10 @@ const glm::vec3 kBase{0.8f, 0.6f, 0.4f};
 const glm::vec3 kEye{0.0f, 0.0f, 3.0f};
 const char* kLight = "point pos=0.4,0.6,1.2 color=1,1,1 intensity=2";
 
-// The unit quad scaled to [-1, 1]^2 (the oracle's TexturedQuad) with `material`'s extra JSON and images.
+// The quad of support/gltf_quad.h with `material` over the test's base colour.
 std::filesystem::path quadWith(const std::filesystem::path& dir, Json material, const std::vector<Image8>& images) {
-    QuadData q;
-    GltfBuilder b;
-    Json attributes = {{"POSITION", b.floats(q.positions, "VEC3")}, {"NORMAL", b.floats(q.normals, "VEC3")},
-                       {"TEXCOORD_0", b.floats(q.uvs, "VEC2")}};
-    Json primitive = GltfBuilder::primitive(attributes, b.add(q.indices, 5125, "SCALAR"));
-    primitive["material"] = 0;
-    b.mesh({primitive});
-    b.scene({b.node({{"mesh", 0}, {"translation", {-1.0, -1.0, 0.0}}, {"scale", {2.0, 2.0, 2.0}}})});
-    b.doc()["images"] = Json::array();
-    b.doc()["textures"] = Json::array();
-    for (std::size_t i = 0; i < images.size(); ++i) {
-        const std::string name = "map" + std::to_string(i) + ".png";
-        io::writeImage(dir / name, images[i]);
-        b.doc()["images"].push_back({{"uri", name}});
-        b.doc()["textures"].push_back({{"source", i}});
-    }
     material["pbrMetallicRoughness"]["baseColorFactor"] = {kBase.r, kBase.g, kBase.b, 1.0};
-    b.doc()["materials"] = Json::array({material});
-    return b.write(dir, "quad");
+    return writeQuadFile(dir, material, images);
 }
 
 Image8 solid(int width, int height, std::function<glm::u8vec4(int x)> texel) {

@@ -140,9 +140,10 @@ void checkVersionAndExtensions(const Source& source, const tinygltf::Model& mode
     // Any other required extension may change the geometry (Draco, meshopt, instancing, or one unknown):
     // the spec says such a file must not be drawn.
     static const std::set<std::string> supported = {"KHR_mesh_quantization", "KHR_lights_punctual",
-                                                    "KHR_materials_emissive_strength", "KHR_materials_unlit"};
+                                                    "KHR_materials_emissive_strength", "KHR_materials_unlit",
+                                                    "KHR_texture_transform"};
     static const std::set<std::string> materialOnly = {
-        "KHR_texture_transform",      "KHR_materials_clearcoat",   "KHR_materials_sheen",
+        "KHR_materials_clearcoat",    "KHR_materials_sheen",
         "KHR_materials_transmission", "KHR_materials_volume",      "KHR_materials_ior",
         "KHR_materials_specular",     "KHR_materials_iridescence", "KHR_materials_anisotropy",
         "KHR_materials_variants",     "KHR_materials_dispersion",  "KHR_materials_pbrSpecularGlossiness"};

@@ -18,6 +18,7 @@
 #include "core/mesh.h"
 #include "core/punctual_light.h"
 #include "core/tangent_frames.h"
+#include "core/texture_transform.h"
 #include "io/gltf/rig.h"
 #include "io/image_io.h"
 
@@ -66,6 +67,9 @@ struct GltfLoadOptions {
     // primitives moved into world space at load (core/world_space_mesh.h) and drawn with an identity model
     // matrix, which lights them exactly. false: the lecture's model-space path, approximate there (warned).
     bool exactNonRigidNodes = true;
+    // true: KHR_texture_transform is read on every textureInfo (offset, rotation, scale, texCoord). false: the
+    // old rule, every texture read through its uvs as they are (kept to measure what the extension changes).
+    bool textureTransforms = true;
     GltfLimits limits;
 };
 
@@ -86,7 +90,8 @@ struct GltfPrimitive {
 
 struct GltfTexture {
     std::shared_ptr<const Image8> image; // RGBA8 as stored (sRGB or data: the material slot decides)
-    int texCoord = 0;                    // TEXCOORD_n the file asks for
+    int texCoord = 0;                    // TEXCOORD_n the file asks for (KHR_texture_transform's override applied)
+    TextureTransform transform;          // KHR_texture_transform (identity without it)
     bool clampToEdge = false;            // sampler wrapS and wrapT both CLAMP_TO_EDGE
 };
 

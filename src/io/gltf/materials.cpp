@@ -41,12 +41,59 @@ TextureRef textureRef(const Source& source, const tinygltf::Model& model, int te
     return ref;
 }
 
+// `count` finite numbers from a KHR_texture_transform field into `out` (absent: `out` keeps its default).
+void readNumbers(const Source& source, const tinygltf::Value& object, const char* field, int count, float* out,
+                 const std::string& what) {
+    if (!object.Has(field)) return;
+    const tinygltf::Value& v = object.Get(field);
+    const std::string message = what + ": KHR_texture_transform " + field + " must be " +
+                                (count == 1 ? "a finite number" : std::to_string(count) + " finite numbers");
+    if (count == 1) {
+        if (!(v.IsNumber() || v.IsInt()) || !std::isfinite(v.GetNumberAsDouble())) source.fail(message);
+        out[0] = float(v.GetNumberAsDouble());
+        return;
+    }
+    if (!v.IsArray() || v.ArrayLen() != std::size_t(count)) source.fail(message);
+    for (int i = 0; i < count; ++i) {
+        const tinygltf::Value& e = v.Get(i);
+        if (!(e.IsNumber() || e.IsInt()) || !std::isfinite(e.GetNumberAsDouble()) ||
+            std::abs(e.GetNumberAsDouble()) > 1e9)
+            source.fail(message);
+        out[i] = float(e.GetNumberAsDouble());
+    }
+}
+
+// KHR_texture_transform on one textureInfo: offset, rotation, scale and the texCoord it may override.
+void readTextureTransform(const Source& source, const tinygltf::ExtensionMap& extensions, const std::string& what,
+                          GltfTexture& out) {
+    auto it = extensions.find("KHR_texture_transform");
+    if (it == extensions.end()) return;
+    const tinygltf::Value& t = it->second;
+    if (!t.IsObject()) source.fail(what + ": KHR_texture_transform must be an object");
+    readNumbers(source, t, "offset", 2, &out.transform.offset.x, what);
+    readNumbers(source, t, "rotation", 1, &out.transform.rotation, what);
+    readNumbers(source, t, "scale", 2, &out.transform.scale.x, what);
+    if (t.Has("texCoord")) {
+        const tinygltf::Value& c = t.Get("texCoord");
+        if (!c.IsInt() || c.GetNumberAsInt() < 0 || c.GetNumberAsInt() > 1 << 16)
+            source.fail(what + ": KHR_texture_transform texCoord must be an integer >= 0");
+        out.texCoord = c.GetNumberAsInt();
+    }
+}
+
+// What a textureInfo asks for, read once per material.
+struct TextureRead {
+    bool decode = true;
+    bool transforms = true; // GltfLoadOptions::textureTransforms
+};
+
 GltfTexture loadTexture(const Source& source, const tinygltf::Model& model, int texture, int texCoord,
-                        const tinygltf::ExtensionMap& extensions, bool decode, ImageCache& images,
+                        const tinygltf::ExtensionMap& extensions, TextureRead read, ImageCache& images,
                         const std::string& what, std::vector<std::string>& warnings) {
     GltfTexture out;
     out.texCoord = texCoord;
     if (texture < 0) return out;
+    if (read.transforms) readTextureTransform(source, extensions, what, out);
     TextureRef ref = textureRef(source, model, texture, what);
     if (ref.image < 0) {
         warnings.push_back(what + ": texture " + std::to_string(texture) + " has no source image; drawn without it");
@@ -59,9 +106,7 @@ GltfTexture loadTexture(const Source& source, const tinygltf::Model& model, int 
             warnings.push_back(what + ": sampler wrap " + std::to_string(s) + "/" + std::to_string(t) +
                                " is drawn as REPEAT (the renderer repeats or clamps both axes alike)");
     }
-    if (extensions.count("KHR_texture_transform"))
-        warnings.push_back(what + ": KHR_texture_transform is ignored");
-    if (decode) out.image = images.get(ref.image);
+    if (read.decode) out.image = images.get(ref.image);
     return out;
 }
 
@@ -90,7 +135,7 @@ void convertEmission(const Source& source, const tinygltf::Material& m, const st
 
 GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model, int index,
                              const GltfLoadOptions& options, ImageCache& images, std::vector<std::string>& warnings) {
-    const bool decode = options.decodeTextures;
+    const bool decode = options.decodeTextures, transforms = options.textureTransforms;
     const tinygltf::Material& m = model.materials[std::size_t(index)];
     const std::string what = "material " + std::to_string(index);
     const auto& pbr = m.pbrMetallicRoughness;
@@ -107,16 +152,16 @@ GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model,
     out.metallic = clamped(pbr.metallicFactor, 0.0f, 1.0f);
     out.roughness = clamped(pbr.roughnessFactor, 0.0f, 1.0f);
     out.baseColor = loadTexture(source, model, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
-                                pbr.baseColorTexture.extensions, decode, images, what + " baseColorTexture",
-                                warnings);
+                                pbr.baseColorTexture.extensions, {decode, transforms}, images,
+                                what + " baseColorTexture", warnings);
     out.normal = loadTexture(source, model, m.normalTexture.index, m.normalTexture.texCoord,
-                             m.normalTexture.extensions, decode && options.decodeNormalTextures, images,
+                             m.normalTexture.extensions, {decode && options.decodeNormalTextures, transforms}, images,
                              what + " normalTexture", warnings);
     out.normalScale = float(m.normalTexture.scale);
     if (options.perTexelMetallicRoughness) {
         out.metallicRoughness = loadTexture(source, model, pbr.metallicRoughnessTexture.index,
                                             pbr.metallicRoughnessTexture.texCoord, pbr.metallicRoughnessTexture.extensions,
-                                            decode && options.decodeMetallicRoughness, images,
+                                            {decode && options.decodeMetallicRoughness, transforms}, images,
                                             what + " metallicRoughnessTexture", warnings);
     } else if (pbr.metallicRoughnessTexture.index >= 0 && decode && options.decodeMetallicRoughness) {
         // The renderer has one metallic and one roughness per object: the texture's means stand in for it.
@@ -134,11 +179,13 @@ GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model,
         out.occlusionImage = textureRef(source, model, m.occlusionTexture.index, what + " occlusionTexture").image;
         out.occlusionStrength = clamped(m.occlusionTexture.strength, 0.0f, 1.0f);
         out.occlusion = loadTexture(source, model, m.occlusionTexture.index, m.occlusionTexture.texCoord,
-                                    m.occlusionTexture.extensions, decode, images, what + " occlusionTexture", warnings);
+                                    m.occlusionTexture.extensions, {decode, transforms}, images,
+                                    what + " occlusionTexture", warnings);
     }
     convertEmission(source, m, what, out);
     out.emissive = loadTexture(source, model, m.emissiveTexture.index, m.emissiveTexture.texCoord,
-                               m.emissiveTexture.extensions, decode && out.emissiveFactor != glm::vec3(0.0f), images,
+                               m.emissiveTexture.extensions,
+                               {decode && out.emissiveFactor != glm::vec3(0.0f), transforms}, images,
                                what + " emissiveTexture", warnings);
     out.unlit = m.extensions.count("KHR_materials_unlit") != 0;
     out.doubleSided = m.doubleSided;
@@ -154,15 +201,28 @@ GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model,
 
 } // namespace
 
+namespace {
+// The TEXCOORD_n a textureInfo reads: its texCoord, unless KHR_texture_transform overrides it (checked later,
+// by convertMaterial; an unreadable override is left to it).
+int readTexCoord(int texCoord, const tinygltf::ExtensionMap& extensions) {
+    auto it = extensions.find("KHR_texture_transform");
+    if (it == extensions.end() || !it->second.IsObject() || !it->second.Has("texCoord")) return texCoord;
+    const tinygltf::Value& c = it->second.Get("texCoord");
+    return c.IsInt() && c.GetNumberAsInt() >= 0 ? c.GetNumberAsInt() : texCoord;
+}
+} // namespace
+
 int materialUvSet(const tinygltf::Model& model, int material, std::vector<std::string>& warnings) {
     if (material < 0 || std::size_t(material) >= model.materials.size()) return 0;
     const tinygltf::Material& m = model.materials[std::size_t(material)];
     const auto& base = m.pbrMetallicRoughness.baseColorTexture;
-    const int set = m.normalTexture.index >= 0 ? m.normalTexture.texCoord : base.index >= 0 ? base.texCoord : 0;
-    if (m.normalTexture.index >= 0 && base.index >= 0 && base.texCoord != m.normalTexture.texCoord)
+    const int normalSet = readTexCoord(m.normalTexture.texCoord, m.normalTexture.extensions);
+    const int baseSet = readTexCoord(base.texCoord, base.extensions);
+    const int set = m.normalTexture.index >= 0 ? normalSet : base.index >= 0 ? baseSet : 0;
+    if (m.normalTexture.index >= 0 && base.index >= 0 && baseSet != normalSet)
         warnings.push_back("material " + std::to_string(material) + ": base colour reads TEXCOORD_" +
-                           std::to_string(base.texCoord) + ", normal map TEXCOORD_" +
-                           std::to_string(m.normalTexture.texCoord) + "; both are drawn with the normal map's");
+                           std::to_string(baseSet) + ", normal map TEXCOORD_" + std::to_string(normalSet) +
+                           "; both are drawn with the normal map's");
     return set;
 }
 
