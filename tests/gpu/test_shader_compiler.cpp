@@ -31,9 +31,10 @@ TEST_F(GpuTest, EveryModeBrdfAndVariantCompilesAndBuildsAPipeline) {
     // three parallax modes and their shadow view), and variants applying to 7 (normalize-per-vertex) + 10
     // (no-fragment-normalize, debug views included) + 3 (srgb-normalmap) + 6 (flip-green) + 6 (ignore-
     // handedness) + 1 (no-shadows: raytrace) + 1 (ignore-normalmap: raytrace) + 1 (ambient-twice: pathtrace) + 1
-    // (frozen-sequence: pathtrace) + 1 (no-offset-limit) + 2 (fixed-low-steps) + 2 (no-self-shadow) modes:
-    // (19 + 41) x 2 BRDFs = 120 combinations, 12 of them traced. A variant dropped from a mode fails.
-    EXPECT_EQ(built, 120);
+    // (frozen-sequence: pathtrace) + 1 (no-offset-limit) + 2 (fixed-low-steps) + 2 (no-self-shadow) + 5
+    // (unrotated-normal-frame: the two normal-map modes and three parallax modes) modes:
+    // (19 + 46) x 2 BRDFs = 130 combinations, 12 of them traced. A variant dropped from a mode fails.
+    EXPECT_EQ(built, 130);
     EXPECT_EQ(traced, 12);
     // Each raster combination is a pipeline of its own (x2: with and without a base-colour texture), none
     // folded into another: the defines reach the key. The traced ones build compute pipelines instead.

@@ -110,16 +110,21 @@ TEST_F(TextureModes, EveryVariantDiffersMeasurablyFromTheCorrectMode) {
         {"no-offset-limit", 7.0},        // measured 10.6 (parallax)
         {"fixed-low-steps", 1.4},        // measured 1.99 (parallax-occlusion: the secant step hides most) - 6.13
         {"no-self-shadow", 6.0},         // measured 8.69
+        {"unrotated-normal-frame", 14.0}, // measured 20.4 (normalmap-tangent) - 28.8 (parallax-steep), a quarter turn
     };
+    // The unrotated frame only shows where a texture transform turns the normal map: a quarter turn here.
+    render::Scene turned = sphere;
+    for (render::SceneObject& object : turned.objects) object.maps.uvTransforms[1].rotation = 1.5707963f;
     for (const auto& variant : render::variants()) {
         bool tracedOnly = std::all_of(variant.modes.begin(), variant.modes.end(),
                                       [](const std::string& m) { return render::findMode(m).traced; });
         if (tracedOnly) continue; // the ray tracers' variants are the twins of test_ray_tracing.cpp
         ASSERT_TRUE(floors.count(variant.name)) << "no floor for the new variant " << variant.name;
         double floor = floors.at(variant.name);
-        const render::Scene& scene = variant.name == "ignore-handedness"      ? mirrored
-                                     : variant.name == "normalize-per-vertex" ? closeLight
-                                                                              : sphere;
+        const render::Scene& scene = variant.name == "ignore-handedness"        ? mirrored
+                                     : variant.name == "normalize-per-vertex"   ? closeLight
+                                     : variant.name == "unrotated-normal-frame" ? turned
+                                                                                : sphere;
         for (const auto& mode : variant.modes) {
             if (render::findMode(mode).debugView) continue; // the debug views' twins are golden cases
             auto m = compareModes(scene, {mode, Brdf::BlinnPhong, "none"}, scene, {mode, Brdf::BlinnPhong, variant.name});
