@@ -28,5 +28,5 @@ void main() {
     vec3 V = perFragmentNormalize(inToEye);
     SurfaceParams s = objectSurface();
     s.baseColor = base.rgb;
-    outColor = vec4(displayColor(shadeSurface(Nb, V, s, inPosition, inToLight, inUv)), 1.0);
+    outColor = vec4(displayColor(shadeSurface(Nb, V, s, inPosition, inToLight, inUv)), outputAlpha(base.a));
 }

@@ -23,5 +23,5 @@ void main() {
     vec3 V = perFragmentNormalize(inToEye);
     SurfaceParams s = objectSurface();
     s.baseColor = base.rgb;
-    outColor = vec4(displayColor(shadeSurface(N, V, s, inPosition, inToLight, inUv)), 1.0);
+    outColor = vec4(displayColor(shadeSurface(N, V, s, inPosition, inToLight, inUv)), outputAlpha(base.a));
 }

@@ -33,6 +33,9 @@ vec3 faceForward(vec3 N) {
     return N;
 }
 
+// The alpha a fragment writes: its own for alpha mode BLEND (the pipeline blends source-over), else opaque.
+float outputAlpha(float alpha) { return (int(object.maps.w) & WRINKLE_FLAG_ALPHA_BLEND) != 0 ? alpha : 1.0; }
+
 // Alpha mode MASK (glTF): fragments below the cutoff are not drawn.
 void applyAlphaMask(float alpha) {
     if ((int(object.maps.w) & WRINKLE_FLAG_ALPHA_MASK) != 0 && alpha < object.maps.z) discard;

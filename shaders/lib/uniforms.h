@@ -61,5 +61,6 @@ WRINKLE_BLOCK_END(object)
 #define WRINKLE_FLAG_DOUBLE_SIDED 1
 #define WRINKLE_FLAG_ALPHA_MASK 2
 #define WRINKLE_FLAG_UNLIT 4 // KHR_materials_unlit
+#define WRINKLE_FLAG_ALPHA_BLEND 8 // alphaMode BLEND: the fragment's alpha is written for source-over blending
 
 #endif

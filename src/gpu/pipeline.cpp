@@ -71,7 +71,7 @@ Handle<VkPipeline> createGraphicsPipeline(const Context& context, const Pipeline
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     // depthTest false: a full-screen pass inside a rendering that has a depth attachment leaves it alone.
     depth.depthTestEnable = desc.depthTest && desc.depthFormat != VK_FORMAT_UNDEFINED;
-    depth.depthWriteEnable = desc.depthTest && desc.depthFormat != VK_FORMAT_UNDEFINED;
+    depth.depthWriteEnable = desc.depthTest && desc.depthWrite && desc.depthFormat != VK_FORMAT_UNDEFINED;
     depth.depthCompareOp = VK_COMPARE_OP_LESS;
     VkPipelineColorBlendAttachmentState blendAttachment{};
     if (desc.alphaBlend) {

@@ -28,6 +28,7 @@ struct PipelineDesc {
     VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;
     VkPipelineCache cache = VK_NULL_HANDLE; // the process's PipelineCache (gpu/pipeline_cache.h), if any
     bool depthTest = true;
+    bool depthWrite = true; // false: tested against the depth but never writing it (blended surfaces)
 };
 
 // A desc whose vertexLayout has stride 0 draws without a vertex buffer (gl_VertexIndex only), and depthTest

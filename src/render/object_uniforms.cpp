@@ -65,7 +65,7 @@ ObjectUniforms objectUniforms(const Scene& scene, const SceneObject& object, flo
     u.baseColor = glm::vec4(m.baseColor, 1.0f);
     u.surface = glm::vec4(m.metallic, m.roughness, m.specular, m.shininess);
     int flags = (object.doubleSided ? WRINKLE_FLAG_DOUBLE_SIDED : 0) |
-                (object.alphaMask ? WRINKLE_FLAG_ALPHA_MASK : 0) | (object.unlit ? WRINKLE_FLAG_UNLIT : 0);
+                (object.alphaMask ? WRINKLE_FLAG_ALPHA_MASK : 0) | (object.unlit ? WRINKLE_FLAG_UNLIT : 0) | (object.alphaBlend ? WRINKLE_FLAG_ALPHA_BLEND : 0);
     u.baseColor.a = object.alphaFactor;
     u.maps = glm::vec4(object.maps.normalScale, object.maps.heightStrength, object.alphaCutoff, float(flags));
     u.flatColor = glm::vec4(scene.flatColor, 1.0f);

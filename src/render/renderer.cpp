@@ -53,7 +53,7 @@ Renderer::~Renderer() { vkDeviceWaitIdle(context_.device()); }
 
 gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
     const auto& [modeName, brdf, variantName, colorFormat, samples, doubleSided, baseTexture, lightCount, tonemap,
-                 gltfMaps] = key;
+                 gltfMaps, blend] = key;
     const ModeInfo& mode = findMode(modeName);
     const VariantInfo* variant = findVariant(variantName, modeName);
     auto defines = shaderDefines(mode, Brdf(brdf), variant);
@@ -80,6 +80,8 @@ gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
     desc.depthFormat = gpu::kDepthFormat;
     desc.samples = VkSampleCountFlagBits(samples);
     desc.cullMode = doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+    desc.alphaBlend = blend; // source-over; a blended surface hides nothing drawn after it
+    desc.depthWrite = !blend;
     desc.cache = pipelineCache_;
     return gpu::createGraphicsPipeline(context_, desc);
 }
@@ -101,7 +103,7 @@ Renderer::PipelineKey Renderer::pipelineKey(const DrawSettings& settings, VkForm
     return {drawn.mode,         int(drawn.brdf),            drawn.variant,
             int(colorFormat),   int(samples),               object.doubleSided,
             object.maps.baseColor != nullptr, int(drawnLights(scene).size()), int(scene.tonemap),
-            object.maps.hasGltfMaps()};
+            object.maps.hasGltfMaps(), object.alphaBlend};
 }
 
 VkPipeline Renderer::pipeline(const PipelineKey& key) {
@@ -134,7 +136,7 @@ void Renderer::preparePipeline(const DrawSettings& settings, VkFormat colorForma
     if (findMode(settings.mode).traced) return tracePass().preparePipelines(settings, colorFormat, samples);
     for (bool baseTexture : {false, true})
         pipeline({settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples), false,
-                  baseTexture, 1, int(Tonemap::None), false});
+                  baseTexture, 1, int(Tonemap::None), false, false});
 }
 
 void Renderer::prepare(const Scene& scene, const DrawSettings& settings, VkFormat colorFormat,
@@ -179,6 +181,9 @@ const GpuMesh& Renderer::uploadMesh(const std::shared_ptr<const Mesh>& mesh) {
     gpuMesh.indices = gpu::makeHostBuffer(context_, mesh->indices.data(),
                                           mesh->indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     gpuMesh.indexCount = uint32_t(mesh->indices.size());
+    glm::vec3 lo(mesh->vertices.front().position), hi = lo;
+    for (const Vertex& v : mesh->vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
+    gpuMesh.centre = (lo + hi) * 0.5f;
     auto& slot = meshes_[mesh.get()];
     slot = {mesh, std::move(gpuMesh)};
     return slot.second;
@@ -245,12 +250,15 @@ void Renderer::recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCo
     std::vector<DrawItem> items = preparedDraws(scene, settings, colorFormat, samples); // before any command
     auto* bytes = static_cast<std::byte*>(slot.buffer.map());
     VkPipeline bound = VK_NULL_HANDLE;
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const DrawItem& item = items[i];
+    std::vector<glm::vec3> centres;
+    for (const DrawItem& item : items) centres.push_back(item.mesh->centre);
+    const std::vector<std::size_t> order = drawOrder(scene, centres, settings.sortBlended);
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const DrawItem& item = items[order[i]];
         if (item.pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = item.pipeline);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 1, 1, &item.material, 0,
                                 nullptr);
-        ObjectUniforms u = objectUniforms(scene, scene.objects[i], aspect, settings.pomSteps);
+        ObjectUniforms u = objectUniforms(scene, scene.objects[order[i]], aspect, settings.pomSteps);
         std::memcpy(bytes + i * uniformStride_, &u, sizeof u);
         uint32_t offset = uint32_t(i * uniformStride_);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &slot.set, 1, &offset);

@@ -38,6 +38,9 @@ struct DrawSettings {
     int samples = 16;         // pathtrace: paths per pixel
     bool progressive = false; // pathtrace: one sample a frame, summed until the view changes (the viewer)
     int seed = 0;             // pathtrace: another seed, another (deterministic) random sequence per pixel
+    // Blended objects (glTF alphaMode BLEND) drawn back to front by their centre's view depth, after the opaque
+    // ones; false: in the scene's order (the wrong way, --blend-order file).
+    bool sortBlended = true;
     ParallaxSteps pomSteps{};
     bool operator==(const DrawSettings&) const = default;
 };
@@ -53,7 +56,14 @@ struct GpuMesh {
     gpu::Buffer vertices;
     gpu::Buffer indices;
     uint32_t indexCount = 0;
+    glm::vec3 centre{0.0f}; // of the vertices' bounds, model space: where a blended object sorts
 };
+
+// The order the objects of `scene` are drawn in (indices into scene.objects): opaque and masked ones first, in
+// the scene's order, then the blended ones (glTF alphaMode BLEND, §3.9.4), farthest first by the view depth of
+// their centre (`centres[i]`, model space), so that each is composited over what lies behind it; with
+// `sortBlended` false, the blended ones in the scene's order (the wrong way).
+std::vector<std::size_t> drawOrder(const Scene& scene, const std::vector<glm::vec3>& centres, bool sortBlended);
 
 // Per-object uniforms for one draw: the light and the eye moved world -> model space with M^-1 on the CPU
 // (slide "Simple model — Per-object: Transform from WS to MS").
@@ -119,7 +129,9 @@ class Renderer {
     };
     // mode, brdf, variant, colour format, samples, double-sided, has a base-colour texture, light count, tone map,
     // has glTF metallic-roughness / occlusion / emissive maps
-    using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool, bool, int, int, bool>;
+    // mode, brdf, variant, colour format, samples, double-sided, base texture, light count, tone map, glTF maps,
+    // alpha blend
+    using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool, bool, int, int, bool, bool>;
 
     struct DrawItem {
         VkPipeline pipeline;

@@ -58,6 +58,9 @@ struct SceneObject {
     MaterialMaps maps;
     bool doubleSided = false;
     bool alphaMask = false; // glTF alphaMode MASK
+    // glTF alphaMode BLEND: drawn after every opaque object, back to front, blended over what lies behind
+    // (source-over with the base colour's alpha), testing the depth but not writing it.
+    bool alphaBlend = false;
     float alphaCutoff = 0.5f;
     float alphaFactor = 1.0f; // multiplies the base colour texture's alpha (glTF baseColorFactor.a)
     int sourceDraw = -1;      // the file's draw it came from (an animated scene re-poses it), -1: none

@@ -51,6 +51,7 @@ render::SceneObject objectFor(const io::GltfScene& gltf, const io::GltfDraw& dra
     object.unlit = m.unlit;
     object.doubleSided = m.doubleSided;
     object.alphaMask = m.alphaMode == io::GltfMaterial::Alpha::Mask;
+    object.alphaBlend = m.alphaMode == io::GltfMaterial::Alpha::Blend;
     object.alphaCutoff = m.alphaCutoff;
     return object;
 }

@@ -11,7 +11,7 @@ namespace wrinkle::request {
 
 std::set<std::string> renderOptionNames() {
     std::set<std::string> names{"mode", "brdf", "variant", "size", "msaa", "output", "bounces", "samples", "seed",
-                                "pom-steps"};
+                                "pom-steps", "blend-order"};
     names.insert(sceneOptionNames().begin(), sceneOptionNames().end());
     names.insert(gpuOptionNames().begin(), gpuOptionNames().end());
     return names;
@@ -39,7 +39,11 @@ const char* renderOptionsHelp() {
                          parallax-*), no-shadows, ignore-normalmap (raytrace), ambient-twice, frozen-sequence
                          (pathtrace); no-offset-limit (parallax), fixed-low-steps (parallax-steep,
                          parallax-occlusion), no-self-shadow (parallax-occlusion)
+                         unrotated-normal-frame (normalmap-*, parallax-*: a glTF normal texture under
+                         KHR_texture_transform read in the untransformed frame)
   --pom-steps MIN,MAX    parallax-steep/-occlusion layers head-on and at grazing angles (default 8,32)
+  --blend-order ORDER    back-to-front (default: glTF alphaMode BLEND objects after the opaque ones, farthest
+                         first) or file (the wrong way: in the file's order)
   --bounces N            raytrace: mirror bounces after the primary hit, 0-16 (default 2)
   --samples N            pathtrace: paths per pixel (default 16); the same N gives the same bytes
   --seed N               pathtrace: another seed, another random sequence per pixel (default 0)
@@ -89,6 +93,7 @@ RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive, AssetCa
         args.getChoice("brdf", gltfScene ? "cook-torrance" : "blinn-phong", render::brdfNames()));
     settings.variant = args.getChoice("variant", "none", render::variantNames());
     settings.pomSteps = parallaxStepsFlag(args);
+    settings.sortBlended = args.getChoice("blend-order", "back-to-front", {"back-to-front", "file"}) == "back-to-front";
     try {
         render::findVariant(settings.variant, settings.mode);
     } catch (const Error& e) {

@@ -191,10 +191,8 @@ GltfMaterial convertMaterial(const Source& source, const tinygltf::Model& model,
     out.doubleSided = m.doubleSided;
     out.alphaCutoff = clamped(m.alphaCutoff, 0.0f, 1.0f);
     if (m.alphaMode == "MASK") out.alphaMode = GltfMaterial::Alpha::Mask;
-    else if (m.alphaMode == "BLEND") {
-        out.alphaMode = GltfMaterial::Alpha::Blend;
-        warnings.push_back(what + ": alphaMode BLEND is drawn opaque (the renderer does not blend)");
-    } else if (m.alphaMode != "OPAQUE")
+    else if (m.alphaMode == "BLEND") out.alphaMode = GltfMaterial::Alpha::Blend;
+    else if (m.alphaMode != "OPAQUE")
         warnings.push_back(what + ": unknown alphaMode '" + m.alphaMode + "' is drawn opaque");
     return out;
 }
