@@ -1,7 +1,8 @@
 // glTF 2.0 §3.9 materials as the spec defines them, on a hand-written quad against the CPU oracle: a
 // metallic-roughness texture whose halves differ (each half matches the oracle with that half's values),
-// occlusion strength 1 and 0, emission alone through the tone map (KHR_materials_emissive_strength). Each has a
-// must-fail twin running the old rule (averaged metallic-roughness), strength 0, or no tone map.
+// occlusion strength 1 and 0, emission alone through the tone map (KHR_materials_emissive_strength; the factor,
+// and an emissive texture with two halves), KHR_materials_unlit under a light. Each has a must-fail twin running
+// the old rule (averaged metallic-roughness), strength 0, no tone map, or the material without unlit.
 #include <cmath>
 #include <functional>
 #include <string>
@@ -70,6 +71,9 @@ compare::Metrics band(const Image8& expected, const Image8& actual, int x0, int 
 } // namespace
 
 class GltfMaterials : public GpuTest {
+  public:
+    Image8 drawQuad(const std::filesystem::path& file, std::vector<std::string> extra) { return draw(file, extra); }
+
   protected:
     Image8 draw(const std::filesystem::path& file, std::vector<std::string> extra) {
         std::vector<std::string> argv = {"--scene", file.string(), "--mode", "fragment", "--size",
@@ -119,6 +123,40 @@ class GltfMaterials : public GpuTest {
         return {gpu.at(kSize / 2, kSize / 2, 0), gpu.at(kSize / 2, kSize / 2, 1), gpu.at(kSize / 2, kSize / 2, 2)};
     }
 };
+
+// Emission through an emissive texture whose halves differ, alone (black base, no light, no ambient): each half
+// is emissiveFactor x strength x the texel decoded from sRGB, then tone mapped. Returns the largest channel
+// difference in 8-bit steps over the interior of both halves, and the pixels compared.
+static std::pair<float, long long> emissiveTextureError(GltfMaterials& test, const std::string& tonemap) {
+    const glm::u8vec4 left(255, 128, 0, 255), right(64, 255, 200, 255);
+    Image8 texture = solid(64, 64, [&](int x) { return x < 32 ? left : right; });
+    const glm::vec3 factor(1.0f, 0.5f, 0.25f);
+    const float strength = 2.0f;
+    Json material = {{"emissiveFactor", {factor.r, factor.g, factor.b}},
+                     {"emissiveTexture", {{"index", 0}}},
+                     {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", strength}}}}},
+                     {"pbrMetallicRoughness", {{"baseColorFactor", {0.0, 0.0, 0.0, 1.0}}}}};
+    auto dir = outputDir("GltfMaterials-emissive-texture-" + tonemap);
+    Image8 gpu = test.drawQuad(writeQuadFile(dir, material, {texture}),
+                               {"--intensity", "0", "--ambient", "0", "--tonemap", tonemap});
+    io::writeImage(dir / "gpu.png", gpu);
+    auto expected = [&](glm::u8vec4 texel) {
+        const glm::vec3 linear = factor * strength * srgbDecode(glm::vec3(texel) / 255.0f);
+        return 255.0f * srgbEncode(toneMap(Tonemap::KhrPbrNeutral, 0.0f, linear));
+    };
+    const compare::Mask interior = compare::interiorMask(gpu, gpu, 1);
+    float worst = 0.0f;
+    long long pixels = 0;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            if (!interior[std::size_t(y) * kSize + std::size_t(x)] || std::abs(x - kSize / 2) < 3) continue;
+            const glm::vec3 want = expected(x < kSize / 2 ? left : right);
+            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(float(gpu.at(x, y, c)) - want[c]));
+            ++pixels;
+        }
+    std::printf("emissive texture, tone map %s: worst %.2f steps over %lld pixels\n", tonemap.c_str(), worst, pixels);
+    return {worst, pixels};
+}
 
 TEST_F(GltfMaterials, MetallicRoughnessTextureHalvesMatchTheOraclePerHalf) {
     auto [left, right] = metallicRoughnessHalves("per-texel");
@@ -171,6 +209,47 @@ TEST_F(GltfMaterials, MustFailTwinEmissionWithoutTheToneMap) {
     float worst = 0.0f;
     for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(bytes[c] - float(toUnorm8(srgbEncode(expected[c])))));
     EXPECT_GT(worst, 1.0f);
+}
+
+
+TEST_F(GltfMaterials, EmissiveTextureAloneIsItsColourAfterTheToneMap) {
+    auto [worst, pixels] = emissiveTextureError(*this, "khr-pbr-neutral");
+    EXPECT_LE(worst, 1.0f); // measured 0.50 steps (the expected value unrounded); bound one step
+    EXPECT_GT(pixels, kSize * kSize / 2);
+}
+
+TEST_F(GltfMaterials, MustFailTwinEmissiveTextureWithoutTheToneMap) {
+    EXPECT_GT(emissiveTextureError(*this, "none").first, 1.0f); // measured 100.8 steps
+}
+
+// KHR_materials_unlit: the base colour is the result, whatever the light; tone map none, so the pixel is the
+// factor encoded. The twin is the same material without the extension, lit by the same light.
+static float unlitError(GltfMaterials& test, bool unlit) {
+    Json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {kBase.r, kBase.g, kBase.b, 1.0}},
+                                               {"metallicFactor", 0.0}, {"roughnessFactor", 0.5}}}};
+    if (unlit) material["extensions"] = {{"KHR_materials_unlit", Json::object()}};
+    auto dir = outputDir(std::string("GltfMaterials-") + (unlit ? "unlit" : "lit"));
+    Image8 gpu = test.drawQuad(writeQuadFile(dir, material, {}), {"--lights", kLight, "--tonemap", "none"});
+    io::writeImage(dir / "gpu.png", gpu);
+    const glm::vec3 want = 255.0f * srgbEncode(kBase);
+    const compare::Mask interior = compare::interiorMask(gpu, gpu, 1);
+    float worst = 0.0f;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x)
+            if (interior[std::size_t(y) * kSize + std::size_t(x)])
+                for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(float(gpu.at(x, y, c)) - want[c]));
+    std::printf("%s: worst %.2f steps off the base colour over %lld pixels\n", unlit ? "unlit" : "lit", worst,
+                compare::count(interior));
+    EXPECT_GT(compare::count(interior), kSize * kSize / 2);
+    return worst;
+}
+
+TEST_F(GltfMaterials, UnlitIsItsBaseColourUnderAnyLight) {
+    EXPECT_LE(unlitError(*this, true), 1.0f); // measured 0.42 steps; bound one step
+}
+
+TEST_F(GltfMaterials, MustFailTwinTheSameMaterialLit) {
+    EXPECT_GT(unlitError(*this, false), 1.0f); // measured 158.1 steps
 }
 
 } // namespace wrinkle::test
