@@ -88,7 +88,12 @@ VkFormat heightTextureFormat(const Context& context) {
                : VK_FORMAT_R16_SFLOAT;
 }
 
+void UploadBatch::makeRoom(std::size_t bytes) {
+    if (!steps_.empty() && pendingBytes_ + bytes > budget_) submitAndWait();
+}
+
 void UploadBatch::add(Buffer staging, std::function<void(VkCommandBuffer)> record) {
+    pendingBytes_ += std::size_t(staging.size());
     staging_.push_back(std::move(staging));
     steps_.push_back(std::move(record));
 }
@@ -100,6 +105,7 @@ void UploadBatch::submitAndWait() {
     });
     steps_.clear();
     staging_.clear();
+    pendingBytes_ = 0;
 }
 
 Texture::Texture(const Context& context, const TextureDesc& desc, const void* texels) {
@@ -130,6 +136,7 @@ Texture::Texture(const Context& context, const TextureDesc& desc, const void* te
                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                                  VK_IMAGE_USAGE_TRANSFER_SRC_BIT, // the source of readLevel
                              VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT});
+    batch.makeRoom(layout.bytes);
     Buffer staging = stagingForChain(
         context, std::span(static_cast<const std::byte*>(texels), layout.levels[0].bytes), shape, layout, desc.mipRule);
     std::vector<VkBufferImageCopy> regions;

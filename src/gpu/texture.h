@@ -30,9 +30,16 @@ struct TextureDesc {
 
 // Uploads recorded into one command buffer and submitted together: a model with several textures costs
 // one submit and one wait, before any frame is recorded, never one blocking submit per texture mid-frame.
+// Staging memory is bounded: a texture whose staging would take the batch past `stagingBudget` bytes first
+// submits what is pending, so a model of big textures holds one or two staging chains at a time, not all
+// (NormalTangentTest's three 2048² chains are 64 MiB together).
 class UploadBatch {
   public:
-    explicit UploadBatch(const Context& context) : context_(context) {}
+    explicit UploadBatch(const Context& context, std::size_t stagingBudget = std::size_t(32) << 20)
+        : context_(context), budget_(stagingBudget) {}
+    // Called before `bytes` of staging are allocated: submits and waits for what is pending when those bytes
+    // would take it past the budget (never when nothing is pending).
+    void makeRoom(std::size_t bytes);
     // `staging` stays alive until the batch has been submitted and waited for.
     void add(Buffer staging, std::function<void(VkCommandBuffer)> record);
     bool empty() const { return steps_.empty(); }
@@ -41,6 +48,8 @@ class UploadBatch {
 
   private:
     const Context& context_;
+    std::size_t budget_;
+    std::size_t pendingBytes_ = 0;
     std::vector<Buffer> staging_;
     std::vector<std::function<void(VkCommandBuffer)>> steps_;
 };

@@ -93,4 +93,26 @@ TEST_F(GpuTest, HeightMipsUploadInBothFloatFormats) {
     EXPECT_GT(std::abs(halfToFloat(first) - mipChain(moved, MipRule::Linear)[1].pixels[0]), 0.1f);
 }
 
+TEST_F(GpuTest, AStagingBudgetSubmitsWhatIsPendingBeforeItIsExceeded) {
+    // Three 32x32 textures, 5,472 staging bytes each (4,096 + their mips, 16-byte aligned levels).
+    std::vector<Image8> images = {noise(32, 32, 1), noise(32, 32, 2), noise(32, 32, 3)};
+    auto upload = [&](std::size_t budget) {
+        gpu::UploadBatch batch(context(), budget);
+        std::vector<gpu::Texture> textures;
+        int before = context().submissionCount();
+        for (const Image8& image : images) {
+            gpu::TextureDesc desc;
+            desc.width = desc.height = 32;
+            textures.emplace_back(context(), desc, image.pixels.data(), batch);
+        }
+        batch.submitAndWait();
+        int submits = context().submissionCount() - before;
+        for (std::size_t i = 0; i < images.size(); ++i) // read back after the count: readLevel submits too
+            EXPECT_EQ(levelsDiffering(context(), textures[i], mipChain(images[i], MipRule::Linear)), 0) << i;
+        return submits;
+    };
+    EXPECT_EQ(upload(8192), 3); // the second and third texture each find the batch full: 2 early submits + 1
+    EXPECT_EQ(upload(std::size_t(32) << 20), 1); // twin: the default budget holds them all, one submit
+}
+
 } // namespace wrinkle::test
