@@ -115,6 +115,23 @@ void averageRowEven8(const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_
         }
 }
 
+// The same for sRGB colour: four texels decoded to linear light, averaged, encoded; channel 3 (alpha) as data.
+template <int Channels>
+void colourRowEven8(const std::uint8_t* r0, const std::uint8_t* r1, std::uint8_t* out, std::uint32_t width,
+                    int channels = Channels) {
+    const std::size_t ch = Channels > 0 ? std::size_t(Channels) : std::size_t(channels);
+    const std::size_t colour = std::min<std::size_t>(ch, 3);
+    const SrgbTables& srgb = srgbTables();
+    for (std::size_t x = 0; x < width; ++x) {
+        std::size_t a = 2 * x * ch;
+        for (std::size_t c = 0; c < colour; ++c, ++a) {
+            float sum = srgb.decode[r0[a]] + srgb.decode[r0[a + ch]] + srgb.decode[r1[a]] + srgb.decode[r1[a + ch]];
+            out[x * ch + c] = srgb.encode(sum * 0.25f);
+        }
+        if (ch == 4) out[x * ch + 3] = std::uint8_t((r0[a] + r0[a + ch] + r1[a] + r1[a + ch] + 2u) >> 2);
+    }
+}
+
 // The common case, both axes even (every level of a power-of-two texture): four texels of weight 1/4.
 void filterRowEven8(const LevelPair& p, std::uint32_t y, MipRule rule) {
     const auto* src = reinterpret_cast<const std::uint8_t*>(p.source);
@@ -126,24 +143,15 @@ void filterRowEven8(const LevelPair& p, std::uint32_t y, MipRule rule) {
         if (ch == 4) return averageRowEven8<4>(r0, r1, out, p.width); // a constant stride: vectorised
         return averageRowEven8<0>(r0, r1, out, p.width, ch);
     }
+    if (rule == MipRule::Colour) {
+        if (ch == 4) return colourRowEven8<4>(r0, r1, out, p.width);
+        return colourRowEven8<0>(r0, r1, out, p.width, ch);
+    }
     Taps two{0, 2, {1, 1, 0}, 2};
+    Taps ty{2 * y, 2, {1, 1, 0}, 2};
     for (std::uint32_t x = 0; x < p.width; ++x) {
-        if (rule == MipRule::Colour) {
-            const auto& srgb = srgbTables();
-            std::size_t a = std::size_t(2 * x) * ch;
-            for (int c = 0; c < ch; ++c, ++a) {
-                if (c == 3) {
-                    out[std::size_t(x) * ch + c] = std::uint8_t((r0[a] + r0[a + ch] + r1[a] + r1[a + ch] + 2u) >> 2);
-                    continue;
-                }
-                float sum = srgb.decode[r0[a]] + srgb.decode[r0[a + ch]] + srgb.decode[r1[a]] + srgb.decode[r1[a + ch]];
-                out[std::size_t(x) * ch + c] = srgb.encode(sum * 0.25f);
-            }
-        } else {
-            two.first = 2 * x;
-            Taps ty{2 * y, 2, {1, 1, 0}, 2};
-            filterTexel8(p, two, ty, rule, out + std::size_t(x) * ch);
-        }
+        two.first = 2 * x;
+        filterTexel8(p, two, ty, rule, out + std::size_t(x) * ch);
     }
 }
 
