@@ -5,13 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v gnuplot >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends gnuplot-nox >/dev/null; }
-source scripts/env.sh
-build="${1:-build/release}"
-[ -x "$build/tests/wrinkle_gpu_tests" ] || scripts/build.sh "$(basename "$build")"
-out="$(cd "$build" && pwd)/test-output"
-WRINKLE_VALIDATION=1 WRINKLE_UNDER_CTEST=1 WRINKLE_SHARED_ASSETS="$(cd .. && pwd)/shared/assets" \
-  WRINKLE_SHADER_DIR="$PWD/shaders" WRINKLE_BINARY="$build/wrinkle" WRINKLE_SOURCE_DIR="$PWD" WRINKLE_TEST_OUTPUT="$out" \
-  "$build/tests/wrinkle_gpu_tests" --gtest_also_run_disabled_tests --gtest_filter='ParallaxCurve.*'
+source scripts/gpu_measurement.sh
+run_gpu_measurement "${1:-build/release}" 'ParallaxCurve.*'
 csv="$out/ParallaxCurve/parallax_error.csv"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT

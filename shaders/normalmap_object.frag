@@ -9,6 +9,7 @@
 #include "lib/textured_fragment.glsl"
 #include "lib/tonemap.glsl"
 #include "lib/gltf_material.glsl"
+#include "lib/specular_aa.glsl"
 
 void main() {
     vec4 base = materialBaseColor(inUv);
@@ -20,5 +21,6 @@ void main() {
     vec3 V = perFragmentNormalize(inToEye);
     SurfaceParams s = objectSurface();
     s.baseColor = base.rgb;
+    s.normalSpread = specularAaSpread(n, N);
     outColor = vec4(displayColor(shadeSurface(N, V, s, inPosition, inToLight, inUv)), outputAlpha(base.a));
 }

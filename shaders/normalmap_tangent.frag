@@ -9,6 +9,7 @@
 #include "lib/lights.glsl"
 #include "lib/tonemap.glsl"
 #include "lib/gltf_material.glsl"
+#include "lib/specular_aa.glsl"
 
 layout(location = 0) in vec3 inPosition; // model space
 layout(location = 1) in vec3 inToEye;
@@ -19,9 +20,11 @@ layout(location = 0) out vec4 outColor;
 void main() {
     vec4 base = materialBaseColor(inUv);
     applyAlphaMask(base.a);
-    vec3 N = faceForward(perFragmentNormalize(sampleTangentNormal(inUv)));
+    vec3 n = sampleTangentNormal(inUv); // mip-filtered: shorter than 1 where the texels it averages differ
+    vec3 N = faceForward(perFragmentNormalize(n));
     vec3 V = perFragmentNormalize(inToEye);
     SurfaceParams s = objectSurface();
     s.baseColor = base.rgb;
+    s.normalSpread = specularAaSpread(n, N);
     outColor = vec4(displayColor(shadeSurface(N, V, s, inPosition, inToLight, inUv)), outputAlpha(base.a));
 }

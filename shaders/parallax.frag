@@ -10,6 +10,7 @@
 #include "lib/material.glsl"
 #include "lib/parallax.glsl"
 #include "lib/stored_bytes.glsl"
+#include "lib/specular_aa.glsl"
 
 layout(location = 0) in vec3 inToLight; // tangent space, unnormalised
 layout(location = 1) in vec3 inToEye;   // tangent space, unnormalised
@@ -38,9 +39,12 @@ void main() {
 #else
     vec4 base = materialBaseColor(uv);
     applyAlphaMask(base.a);
-    vec3 N = faceForward(perFragmentNormalize(sampleTangentNormal(uv)));
+    vec3 n = sampleTangentNormal(uv);
+    vec3 N = faceForward(perFragmentNormalize(n));
     SurfaceParams s = objectSurface();
     s.baseColor = base.rgb;
+    s.normalSpread = specularAaSpread(n, N);
+    widenSpecularLobe(s);
     outColor = vec4(shade(N, L, V, s, object.lightRadiance.rgb * visibility, object.ambient.rgb), 1.0);
 #endif
 }

@@ -11,6 +11,7 @@ struct SurfaceParams {
     float roughness;
     float specular;  // Blinn-Phong specular weight
     float shininess; // Blinn-Phong exponent
+    float normalSpread; // alpha^2 a pixel's spread of normals adds to the lobe (lib/specular_aa.glsl); 0: none
 };
 
 // Energy-normalised Blinn-Phong: Lambert diffuse plus (n+8)/(8 pi) (N.H)^n.

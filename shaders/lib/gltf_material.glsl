@@ -9,6 +9,7 @@
 #include "uniforms.h"
 #include "lights.glsl"
 #include "material.glsl"
+#include "specular_aa.glsl"
 
 layout(set = 1, binding = 3) uniform sampler2D metallicRoughnessMap; // _UNORM data: G roughness, B metallic
 layout(set = 1, binding = 4) uniform sampler2D occlusionMap;         // _UNORM data: R
@@ -44,6 +45,7 @@ bool materialUnlit() { return (int(object.maps.w) & WRINKLE_FLAG_UNLIT) != 0; }
 vec3 shadeSurface(vec3 N, vec3 V, SurfaceParams s, vec3 modelPosition, vec3 toLight[WRINKLE_LIGHT_COUNT], vec2 uv) {
     if (materialUnlit()) return s.baseColor;
     applyMetallicRoughness(s, uv);
+    widenSpecularLobe(s); // after the texel's roughness: the spread widens the lobe the material has there
     return object.ambient.rgb * s.baseColor * materialOcclusion(uv) + sumLights(N, V, s, modelPosition, toLight) +
            materialEmission(uv);
 }

@@ -7,7 +7,7 @@
 
 SurfaceParams objectSurface() {
     return SurfaceParams(object.baseColor.rgb, object.surface.x, object.surface.y, object.surface.z,
-                         object.surface.w);
+                         object.surface.w, 0.0);
 }
 
 vec3 shadeObject(vec3 N, vec3 L, vec3 V) {

@@ -74,7 +74,7 @@ Surface surfaceAt(vec3 origin, vec3 direction, Hit hit, bool normalMaps, vec2 du
     s.normal = (doubleSided && backFace) ? -n : n; // material.glsl faceForward
     vec3 base = m.baseColor.rgb;
     if (m.flags.z != 0) base *= sampleBaseColor(m.flags.y, uv, duvdx, duvdy).rgb;
-    s.params = SurfaceParams(base, m.surface.x, m.surface.y, m.surface.z, m.surface.w);
+    s.params = SurfaceParams(base, m.surface.x, m.surface.y, m.surface.z, m.surface.w, 0.0);
     return s;
 }
 

@@ -42,6 +42,8 @@ Prints median, p10 and p90 milliseconds per frame and the ratio of each median t
   --json FILE            also write the results as JSON
   --pom-steps MIN,MAX    the parallax modes' layers (default 8,32); e.g. --modes parallax,parallax-steep,
                          parallax-occlusion times the family against flat
+  --specular-aa A,B,...  none (default), toksvig, kaplanyan: the normal-mapped modes' specular anti-aliasing,
+                         each timed in the same run (the other modes draw without it, once)
 
 raytrace also prints rays per second: the rays the CPU reference tracer casts for the same image (primary,
 shadow and bounce rays, core/ray_tracer.h), over the GPU's median frame time.
@@ -49,6 +51,7 @@ shadow and bounce rays, core/ray_tracer.h), over the GPU's median frame time.
 
 struct Result {
     std::string mode, brdf;
+    std::string specularAa = "none";
     int lights = 0; // 0: the scene's own lighting
     double median = 0, p10 = 0, p90 = 0;
     uint64_t fragments = 0;
@@ -140,6 +143,13 @@ int runBench(const std::vector<std::string>& argv) {
     std::vector<std::string> brdfs =
         brdfChoice == "both" ? std::vector<std::string>{"blinn-phong", "cook-torrance"} : std::vector{brdfChoice};
     std::string variant = args.getChoice("variant", "none", render::variantNames());
+    std::vector<render::SpecularAa> specularAas;
+    for (const auto& name : splitList(args.get("specular-aa", "none"))) try {
+            specularAas.push_back(render::parseSpecularAa(name));
+        } catch (const Error& e) {
+            throw UsageError(std::string("--specular-aa: ") + e.what());
+        }
+    if (specularAas.empty()) specularAas.push_back(render::SpecularAa::None);
     glm::ivec2 size = args.getSize("size", {1024, 1024}, 1 << 16);
     int frames = args.getInt("frames", 200, 1, 1000000);
     int warmup = args.getInt("warmup", 10, 0, 100000);
@@ -179,13 +189,19 @@ int runBench(const std::vector<std::string>& argv) {
             if (v != nullptr) settings.variant = variant;
             settings.bounces = args.getInt("bounces", 2, 0, 16);
             settings.samples = args.getInt("samples", 16, 1, 1 << 16);
-            for (int lights : lightCounts) {
-                if (lights > 0 && !render::findMode(mode).lit) continue;
-                scene.lights = lights > 0 ? benchLights(lights) : ownLights;
-                Result r{mode, render::findMode(mode).lit ? brdfName : "-", lights};
-                timeDraws(session->renderer(), target, timer, scene, settings, warmup, frames, progress, r);
-                r.rays = raysPerFrame(scene, settings, size);
-                results.push_back(r);
+            for (render::SpecularAa aa : specularAas) {
+                if (aa != specularAas[0] && !render::takesSpecularAa(render::findMode(mode))) continue;
+                settings.specularAa = aa;
+                for (int lights : lightCounts) {
+                    if (lights > 0 && !render::findMode(mode).lit) continue;
+                    scene.lights = lights > 0 ? benchLights(lights) : ownLights;
+                    Result r{mode, render::findMode(mode).lit ? brdfName : "-",
+                             render::takesSpecularAa(render::findMode(mode)) ? render::specularAaName(aa) : "-",
+                             lights};
+                    timeDraws(session->renderer(), target, timer, scene, settings, warmup, frames, progress, r);
+                    r.rays = raysPerFrame(scene, settings, size);
+                    results.push_back(r);
+                }
             }
         }
     }
@@ -194,10 +210,11 @@ int runBench(const std::vector<std::string>& argv) {
     double floor = results.front().median;
     std::printf("wrinkle bench: %dx%d, %zu triangles, %d frames after %d warm-up, on %s\n", size.x, size.y, triangles,
                 frames, warmup, session->deviceName().c_str());
-    std::printf("%-20s %-14s %6s %10s %10s %10s %9s %12s %10s\n", "mode", "brdf", "lights", "median ms", "p10 ms",
-                "p90 ms", "vs flat", "fragments", "Mrays/s");
+    std::printf("%-20s %-14s %-10s %6s %10s %10s %10s %9s %12s %10s\n", "mode", "brdf", "spec. AA", "lights",
+                "median ms", "p10 ms", "p90 ms", "vs flat", "fragments", "Mrays/s");
     for (const auto& r : results) {
-        std::printf("%-20s %-14s %6s %10.3f %10.3f %10.3f %8.2fx %12llu", r.mode.c_str(), r.brdf.c_str(),
+        std::printf("%-20s %-14s %-10s %6s %10.3f %10.3f %10.3f %8.2fx %12llu", r.mode.c_str(), r.brdf.c_str(),
+                    r.specularAa.c_str(),
                     r.lights > 0 ? std::to_string(r.lights).c_str() : "scene", r.median, r.p10, r.p90, r.median / floor,
                     (unsigned long long)r.fragments);
         if (r.rays != 0) std::printf(" %10.2f", double(r.rays) / (r.median * 1e-3) / 1e6);
@@ -212,7 +229,7 @@ int runBench(const std::vector<std::string>& argv) {
         for (std::size_t i = 0; i < results.size(); ++i) {
             const auto& r = results[i];
             json << (i ? ", " : "") << "{\"mode\": \"" << r.mode << "\", \"brdf\": \"" << r.brdf
-                 << "\", \"lights\": " << r.lights << ", \"median_ms\": " << r.median << ", \"p10_ms\": " << r.p10
+                 << "\", \"specular_aa\": \"" << r.specularAa << "\", \"lights\": " << r.lights << ", \"median_ms\": " << r.median << ", \"p10_ms\": " << r.p10
                  << ", \"p90_ms\": " << r.p90 << ", \"ratio_to_flat\": " << r.median / floor
                  << ", \"fragments\": " << r.fragments << ", \"rays_per_frame\": " << r.rays << "}";
         }

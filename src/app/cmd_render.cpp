@@ -34,6 +34,17 @@ Image8 contactSheet(render::RenderSession& session, glm::ivec2 cell, VkSampleCou
             cells.push_back({label, session.render(scene, settings, cell.x, cell.y, samples)});
         }
     }
+    // Beyond the lecture: the lecture's tangent-space mode with each specular anti-aliasing method.
+    for (render::SpecularAa method : {render::SpecularAa::Toksvig, render::SpecularAa::Kaplanyan})
+        for (Brdf brdf : {Brdf::BlinnPhong, Brdf::CookTorrance}) {
+            render::DrawSettings settings = requested;
+            settings.mode = "normalmap-tangent";
+            settings.brdf = brdf;
+            settings.variant = "none";
+            settings.specularAa = method;
+            cells.push_back({"nm-tangent " + render::specularAaName(method) + " / " + render::brdfName(brdf),
+                             session.render(scene, settings, cell.x, cell.y, samples)});
+        }
     return io::composeContactSheet(cells, 4);
 }
 } // namespace

@@ -17,6 +17,29 @@ constexpr float kSineWaves = 3.0f;
 
 float fract(float x) { return x - std::floor(x); }
 
+// Noise: waves with whole cycles per repeat (so it tiles), directions and phases from a fixed LCG. Summed
+// waves of random phase are near-Gaussian, so its slopes spread about the mean as Toksvig's model assumes.
+struct Wave {
+    glm::vec2 cycles; // per unit of uv
+    float phase;
+};
+constexpr int kNoiseWaves = 24;
+const std::vector<Wave>& noiseWaves() {
+    static const std::vector<Wave> waves = [] {
+        std::vector<Wave> w;
+        unsigned state = 12345u;
+        auto next = [&state] { return float((state = state * 1664525u + 1013904223u) >> 8) / float(1u << 24); };
+        while (int(w.size()) < kNoiseWaves) {
+            glm::vec2 c{std::round(next() * 20.0f - 10.0f), std::round(next() * 20.0f - 10.0f)};
+            float length = glm::length(c);
+            if (length < 5.0f || length > 10.0f) continue;
+            w.push_back({c, next() * kTwoPi});
+        }
+        return w;
+    }();
+    return waves;
+}
+
 // Height and gradient of one pattern at uv: (h, dh/du, dh/dv).
 glm::vec3 evaluate(Pattern pattern, glm::vec2 uv) {
     switch (pattern) {
@@ -50,12 +73,24 @@ glm::vec3 evaluate(Pattern pattern, glm::vec2 uv) {
         float h = 0.5f + 0.25f * (std::sin(a * uv.x) + std::sin(a * uv.y));
         return {h, 0.25f * a * std::cos(a * uv.x), 0.25f * a * std::cos(a * uv.y)};
     }
+    case Pattern::Noise: {
+        const float amplitude = 0.5f / float(kNoiseWaves) * 3.0f; // rarely past [0, 1]: clamped there
+        float h = 0.5f;
+        glm::vec2 g{0.0f};
+        for (const Wave& w : noiseWaves()) {
+            float t = kTwoPi * glm::dot(w.cycles, uv) + w.phase;
+            h += amplitude * std::sin(t);
+            g += amplitude * std::cos(t) * kTwoPi * w.cycles;
+        }
+        if (h <= 0.0f || h >= 1.0f) return {glm::clamp(h, 0.0f, 1.0f), 0.0f, 0.0f};
+        return {h, g.x, g.y};
+    }
     }
     return {0.0f, 0.0f, 0.0f};
 }
 } // namespace
 
-std::vector<std::string> patternNames() { return {"rivets", "bricks", "sine"}; }
+std::vector<std::string> patternNames() { return {"rivets", "bricks", "sine", "noise"}; }
 
 std::string toString(Pattern pattern) {
     switch (pattern) {
@@ -65,6 +100,8 @@ std::string toString(Pattern pattern) {
         return "bricks";
     case Pattern::Sine:
         return "sine";
+    case Pattern::Noise:
+        return "noise";
     }
     return "?";
 }
@@ -73,7 +110,8 @@ Pattern parsePattern(const std::string& name) {
     if (name == "rivets") return Pattern::Rivets;
     if (name == "bricks") return Pattern::Bricks;
     if (name == "sine") return Pattern::Sine;
-    throw Error("unknown pattern '" + name + "'; valid: rivets, bricks, sine");
+    if (name == "noise") return Pattern::Noise;
+    throw Error("unknown pattern '" + name + "'; valid: rivets, bricks, sine, noise");
 }
 
 float patternHeight(Pattern pattern, glm::vec2 uv) { return evaluate(pattern, uv).x; }

@@ -15,6 +15,7 @@ enum class Pattern {
     Rivets, // hemispherical bumps on a grid (asymmetric light response: catches a flipped green channel)
     Bricks, // bevelled bricks in running bond
     Sine,   // smooth sum of sines: differentiable everywhere, the exact-oracle pattern
+    Noise,  // band-limited noise: 24 sines of random direction and phase, 5-10 cycles a repeat (specular AA)
 };
 
 std::vector<std::string> patternNames();

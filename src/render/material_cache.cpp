@@ -63,7 +63,10 @@ const gpu::Texture& MaterialCache::texture(const void* key, Kind kind, const Mat
         bool colour = kind == Kind::BaseColor || kind == Kind::NormalAsSrgb;
         desc.format = colour ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
         // The srgb-normalmap variant treats the normal map as colour all the way, its mips included.
-        desc.mipRule = colour ? MipRule::Colour : kind == Kind::Normal ? MipRule::NormalKeepLength : MipRule::Linear;
+        desc.mipRule = colour                             ? MipRule::Colour
+                       : kind == Kind::Normal             ? MipRule::NormalKeepLength
+                       : kind == Kind::NormalRenormalised ? MipRule::NormalRenormalised
+                                                          : MipRule::Linear;
         texture = gpu::Texture(context_, desc, image->pixels.data(), uploads);
     }
     return textures_.emplace(std::make_tuple(key, kind, maps.clampToEdge), std::move(texture)).first->second;
@@ -93,29 +96,29 @@ VkDescriptorSet MaterialCache::allocateSet() {
     return set;
 }
 
-MaterialCache::SetKey MaterialCache::setKey(const MaterialMaps& maps, bool normalAsSrgb) const {
+MaterialCache::SetKey MaterialCache::setKey(const MaterialMaps& maps, NormalMapTexture normalTexture) const {
     const Image8* base = maps.baseColor ? maps.baseColor.get() : white_.get();
     const Image8* normal = maps.normal ? maps.normal.get() : flatNormal_.get();
     const ImageF* height = maps.height ? maps.height.get() : zeroHeight_.get();
     // White stands in for each glTF map: the factors alone (metallic, roughness, occlusion 1, emissive).
     auto orWhite = [&](const std::shared_ptr<const Image8>& image) { return image ? image.get() : white_.get(); };
     return {base, normal, height, orWhite(maps.metallicRoughness), orWhite(maps.occlusion), orWhite(maps.emissive),
-            normalAsSrgb, maps.clampToEdge};
+            int(normalTexture), maps.clampToEdge};
 }
 
-std::array<VkDescriptorImageInfo, 2> MaterialCache::preparedImages(const MaterialMaps& maps, bool normalAsSrgb) const {
-    auto it = images_.find(setKey(maps, normalAsSrgb));
+std::array<VkDescriptorImageInfo, 2> MaterialCache::preparedImages(const MaterialMaps& maps, NormalMapTexture normalTexture) const {
+    auto it = images_.find(setKey(maps, normalTexture));
     if (it == images_.end()) throw std::logic_error("preparedImages of a material prepare() did not make");
     return it->second;
 }
 
-VkDescriptorSet MaterialCache::preparedSet(const MaterialMaps& maps, bool normalAsSrgb) const {
-    auto it = sets_.find(setKey(maps, normalAsSrgb));
+VkDescriptorSet MaterialCache::preparedSet(const MaterialMaps& maps, NormalMapTexture normalTexture) const {
+    auto it = sets_.find(setKey(maps, normalTexture));
     return it == sets_.end() ? VK_NULL_HANDLE : it->second;
 }
 
-void MaterialCache::prepare(const MaterialMaps& maps, bool normalAsSrgb, gpu::UploadBatch& uploads) {
-    SetKey key = setKey(maps, normalAsSrgb);
+void MaterialCache::prepare(const MaterialMaps& maps, NormalMapTexture normalTexture, gpu::UploadBatch& uploads) {
+    SetKey key = setKey(maps, normalTexture);
     if (sets_.count(key) != 0) return;
     const void* base = std::get<0>(key);
     const void* normal = std::get<1>(key);
@@ -128,7 +131,7 @@ void MaterialCache::prepare(const MaterialMaps& maps, bool normalAsSrgb, gpu::Up
 
     const gpu::Texture* textures[kBindings] = {
         &texture(base, Kind::BaseColor, maps, uploads),
-        &texture(normal, normalAsSrgb ? Kind::NormalAsSrgb : Kind::Normal, maps, uploads),
+        &texture(normal, normalKind(normalTexture), maps, uploads),
         &texture(height, Kind::Height, maps, uploads),
         &texture(std::get<3>(key), Kind::Data, maps, uploads),      // metallic-roughness: UNORM
         &texture(std::get<4>(key), Kind::Data, maps, uploads),      // occlusion: UNORM

@@ -105,6 +105,11 @@ const std::vector<VariantInfo>& variants() {
          "Tatarchuk 2006: layers grow as the view grazes (4 fixed layers leave a staircase)"},
         {"no-self-shadow", "VARIANT_NO_SELF_SHADOW", {"parallax-occlusion", "debug-parallax-shadow"},
          "Tatarchuk 2006: the height field shadows itself toward each light"},
+        // Beyond the lecture: specular anti-aliasing needs the mips to keep the averaged normal's length.
+        {"renormalised-mips", "VARIANT_RENORMALISED_MIPS", textureFramed,
+         "Toksvig 2005: a mip level's normal is the average of the texels below it, not renormalised (its "
+         "shortening is the normals' spread)",
+         false, true},
     };
     return table;
 }
@@ -149,10 +154,26 @@ Brdf parseBrdf(const std::string& name) {
     throw Error("unknown BRDF '" + name + "'; valid: " + join(brdfNames()));
 }
 
-std::vector<std::string> shaderDefines(const ModeInfo& mode, Brdf brdf, const VariantInfo* variant) {
+std::vector<std::string> specularAaNames() { return {"none", "toksvig", "kaplanyan"}; }
+
+std::string specularAaName(SpecularAa method) { return specularAaNames()[std::size_t(method)]; }
+
+SpecularAa parseSpecularAa(const std::string& name) {
+    const auto names = specularAaNames();
+    auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) throw Error("unknown specular anti-aliasing '" + name + "'; valid: " + join(names));
+    return SpecularAa(it - names.begin());
+}
+
+bool takesSpecularAa(const ModeInfo& mode) { return mode.lit && mode.samplesNormalMap && !mode.traced; }
+
+std::vector<std::string> shaderDefines(const ModeInfo& mode, Brdf brdf, const VariantInfo* variant,
+                                       SpecularAa specularAa) {
     std::vector<std::string> defines = mode.defines;
     if (brdf == Brdf::CookTorrance) defines.emplace_back("BRDF_COOK_TORRANCE");
     if (variant != nullptr) defines.push_back(variant->define);
+    if (takesSpecularAa(mode) && specularAa == SpecularAa::Toksvig) defines.emplace_back("SPECULAR_AA_TOKSVIG");
+    if (takesSpecularAa(mode) && specularAa == SpecularAa::Kaplanyan) defines.emplace_back("SPECULAR_AA_KAPLANYAN");
     return defines;
 }
 

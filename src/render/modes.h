@@ -29,6 +29,7 @@ struct VariantInfo {
     std::vector<std::string> modes;   // the modes it applies to
     std::string rule;                 // the slide's rule it breaks
     bool normalMapAsSrgb = false;     // the renderer binds the normal map through an _SRGB format
+    bool renormalisedNormalMips = false; // the renderer builds the normal map's mips renormalised
 };
 
 const std::vector<ModeInfo>& modes();
@@ -44,7 +45,18 @@ std::string brdfName(Brdf brdf);
 Brdf parseBrdf(const std::string& name);
 std::vector<std::string> brdfNames();
 
-// The pipeline's defines for one (mode, BRDF, variant).
-std::vector<std::string> shaderDefines(const ModeInfo& mode, Brdf brdf, const VariantInfo* variant);
+// Beyond the lecture: specular anti-aliasing of normal maps (shaders/lib/specular_aa.glsl). The lobe is widened
+// by the spread of the normals a pixel covers: from the length of the mip-filtered normal (Toksvig 2005) or from
+// the screen-space derivatives of the shading normal (Tokuyoshi & Kaplanyan 2019).
+enum class SpecularAa { None, Toksvig, Kaplanyan };
+std::string specularAaName(SpecularAa method);
+SpecularAa parseSpecularAa(const std::string& name); // throws wrinkle::Error listing the names
+std::vector<std::string> specularAaNames();
+// The modes it applies to: the lit raster modes that read the normal map (the others draw as without it).
+bool takesSpecularAa(const ModeInfo& mode);
+
+// The pipeline's defines for one (mode, BRDF, variant, specular anti-aliasing).
+std::vector<std::string> shaderDefines(const ModeInfo& mode, Brdf brdf, const VariantInfo* variant,
+                                       SpecularAa specularAa = SpecularAa::None);
 
 } // namespace wrinkle::render

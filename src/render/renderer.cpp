@@ -53,10 +53,10 @@ Renderer::~Renderer() { vkDeviceWaitIdle(context_.device()); }
 
 gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
     const auto& [modeName, brdf, variantName, colorFormat, samples, doubleSided, baseTexture, lightCount, tonemap,
-                 gltfMaps, blend] = key;
+                 gltfMaps, blend, specularAa] = key;
     const ModeInfo& mode = findMode(modeName);
     const VariantInfo* variant = findVariant(variantName, modeName);
-    auto defines = shaderDefines(mode, Brdf(brdf), variant);
+    auto defines = shaderDefines(mode, Brdf(brdf), variant, SpecularAa(specularAa));
     // A define, not a uniform flag: llvmpipe runs both sides of a branch, so a flag-guarded texture read
     // cost every untextured fragment a sample (fragment mode with --texture none: 2.6x flat, now 2.1x).
     if (baseTexture) defines.emplace_back("HAS_BASE_TEXTURE");
@@ -103,7 +103,8 @@ Renderer::PipelineKey Renderer::pipelineKey(const DrawSettings& settings, VkForm
     return {drawn.mode,         int(drawn.brdf),            drawn.variant,
             int(colorFormat),   int(samples),               object.doubleSided,
             object.maps.baseColor != nullptr, int(drawnLights(scene).size()), int(scene.tonemap),
-            object.maps.hasGltfMaps(), object.alphaBlend};
+            object.maps.hasGltfMaps(), object.alphaBlend,
+            takesSpecularAa(findMode(drawn.mode)) ? int(drawn.specularAa) : 0};
 }
 
 VkPipeline Renderer::pipeline(const PipelineKey& key) {
@@ -136,7 +137,8 @@ void Renderer::preparePipeline(const DrawSettings& settings, VkFormat colorForma
     if (findMode(settings.mode).traced) return tracePass().preparePipelines(settings, colorFormat, samples);
     for (bool baseTexture : {false, true})
         pipeline({settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples), false,
-                  baseTexture, 1, int(Tonemap::None), false, false});
+                  baseTexture, 1, int(Tonemap::None), false, false,
+                  takesSpecularAa(findMode(settings.mode)) ? int(settings.specularAa) : 0});
 }
 
 void Renderer::prepare(const Scene& scene, const DrawSettings& settings, VkFormat colorFormat,
@@ -160,7 +162,7 @@ void Renderer::prepare(const Scene& scene, const DrawSettings& settings, VkForma
     try {
         for (const SceneObject& object : scene.objects) {
             uploadMesh(object.mesh);
-            materials_.prepare(object.maps, variant && variant->normalMapAsSrgb, uploads);
+            materials_.prepare(object.maps, normalMapTexture(variant), uploads);
         }
     } catch (...) {
         uploads.submitAndWait(); // the textures made before the failure are cached: give them their texels
@@ -230,7 +232,7 @@ std::vector<Renderer::DrawItem> Renderer::preparedDraws(const Scene& scene, cons
     for (const SceneObject& object : scene.objects) {
         auto pipe = pipelines_.find(pipelineKey(settings, colorFormat, samples, scene, object));
         auto mesh = meshes_.find(object.mesh.get());
-        VkDescriptorSet material = materials_.preparedSet(object.maps, variant && variant->normalMapAsSrgb);
+        VkDescriptorSet material = materials_.preparedSet(object.maps, normalMapTexture(variant));
         if (pipe == pipelines_.end() || mesh == meshes_.end() || material == VK_NULL_HANDLE)
             throw std::logic_error("recordDraws without a prepare() of this scene and mode " + settings.mode);
         items.push_back({pipe->second.get(), material, &mesh->second.second});

@@ -42,6 +42,7 @@ struct DrawSettings {
     // ones; false: in the scene's order (the wrong way, --blend-order file).
     bool sortBlended = true;
     ParallaxSteps pomSteps{};
+    SpecularAa specularAa = SpecularAa::None; // the lit normal-mapped raster modes; the others ignore it
     bool operator==(const DrawSettings&) const = default;
 };
 
@@ -128,10 +129,9 @@ class Renderer {
         std::size_t capacity = 0; // objects
     };
     // mode, brdf, variant, colour format, samples, double-sided, has a base-colour texture, light count, tone map,
-    // has glTF metallic-roughness / occlusion / emissive maps
     // mode, brdf, variant, colour format, samples, double-sided, base texture, light count, tone map, glTF maps,
-    // alpha blend
-    using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool, bool, int, int, bool, bool>;
+    // alpha blend, specular anti-aliasing
+    using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool, bool, int, int, bool, bool, int>;
 
     struct DrawItem {
         VkPipeline pipeline;

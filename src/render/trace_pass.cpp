@@ -42,9 +42,9 @@ void appendBytes(std::vector<unsigned char>& out, const T& value) {
 }
 
 // What the uploaded geometry and materials depend on: a change of any of it rebuilds the BVH.
-std::vector<unsigned char> sceneSignature(const Scene& scene, bool normalAsSrgb) {
+std::vector<unsigned char> sceneSignature(const Scene& scene, NormalMapTexture normalTexture) {
     std::vector<unsigned char> s;
-    appendBytes(s, normalAsSrgb);
+    appendBytes(s, normalTexture);
     for (const SceneObject& o : scene.objects) {
         appendBytes(s, o.mesh.get());
         appendBytes(s, o.model);
@@ -122,8 +122,8 @@ TracePass::TracePass(const gpu::Context& context, gpu::ShaderCompiler& compiler,
 
 TracePass::~TracePass() { vkDeviceWaitIdle(context_.device()); }
 
-void TracePass::uploadScene(const Scene& scene, bool normalAsSrgb) {
-    std::vector<unsigned char> signature = sceneSignature(scene, normalAsSrgb);
+void TracePass::uploadScene(const Scene& scene, NormalMapTexture normalTexture) {
+    std::vector<unsigned char> signature = sceneSignature(scene, normalTexture);
     if (signature == signature_ && nodes_.get() != VK_NULL_HANDLE) return;
     TraceScene traced = makeTraceScene(scene);
     // One texture slot per distinct textured material; untextured ones read none.
@@ -143,7 +143,7 @@ void TracePass::uploadScene(const Scene& scene, bool normalAsSrgb) {
                     throw Error("raytrace/pathtrace bind at most " + std::to_string(WRINKLE_TRACE_TEXTURE_SLOTS) +
                                 " textured materials; this scene has more");
                 it = slotOf.emplace(key, int(slots.size())).first;
-                auto images = materials_.preparedImages(o.maps, normalAsSrgb);
+                auto images = materials_.preparedImages(o.maps, normalTexture);
                 for (auto& image : images) image.sampler = m.clampToEdge ? clampSampler_.get() : repeatSampler_.get();
                 slots.push_back(images);
             }
@@ -155,7 +155,7 @@ void TracePass::uploadScene(const Scene& scene, bool normalAsSrgb) {
                                 glm::vec4(m.normalScale, 0.0f, 0.0f, 0.0f),
                                 glm::ivec4(flags, slot, m.baseColor != nullptr, m.normal != nullptr)});
     }
-    if (slots.empty()) slots.push_back(materials_.preparedImages(scene.objects.at(0).maps, normalAsSrgb));
+    if (slots.empty()) slots.push_back(materials_.preparedImages(scene.objects.at(0).maps, normalTexture));
     vkDeviceWaitIdle(context_.device()); // frames in flight may still read the old buffers
     nodes_ = storageBuffer(context_, traced.bvh.nodes.data(), traced.bvh.nodes.size() * sizeof(BvhNode));
     vertices_ = storageBuffer(context_, traced.vertices.data(), traced.vertices.size() * sizeof(TraceVertex));
@@ -174,7 +174,7 @@ void TracePass::prepare(const Scene& scene, const DrawSettings& settings, VkForm
     if (scene.objects.empty()) throw Error("mode " + settings.mode + " needs at least one object");
     preparePipelines(settings, colorFormat, samples);
     const VariantInfo* variant = findVariant(settings.variant, settings.mode);
-    uploadScene(scene, variant != nullptr && variant->normalMapAsSrgb);
+    uploadScene(scene, normalMapTexture(variant));
 }
 
 void TracePass::ensureImage(VkExtent2D extent) {

@@ -56,7 +56,7 @@ class TracePass {
         gpu::Buffer uniforms;
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
-    void uploadScene(const Scene& scene, bool normalAsSrgb);
+    void uploadScene(const Scene& scene, NormalMapTexture normalTexture);
     void ensureImage(VkExtent2D extent);
     void writeDescriptors();
     VkPipeline computePipeline(const DrawSettings& settings);

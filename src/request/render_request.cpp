@@ -11,7 +11,7 @@ namespace wrinkle::request {
 
 std::set<std::string> renderOptionNames() {
     std::set<std::string> names{"mode", "brdf", "variant", "size", "msaa", "output", "bounces", "samples", "seed",
-                                "pom-steps", "blend-order"};
+                                "pom-steps", "blend-order", "specular-aa"};
     names.insert(sceneOptionNames().begin(), sceneOptionNames().end());
     names.insert(gpuOptionNames().begin(), gpuOptionNames().end());
     return names;
@@ -40,10 +40,15 @@ const char* renderOptionsHelp() {
                          (pathtrace); no-offset-limit (parallax), fixed-low-steps (parallax-steep,
                          parallax-occlusion), no-self-shadow (parallax-occlusion)
                          unrotated-normal-frame (normalmap-*, parallax-*: a glTF normal texture under
-                         KHR_texture_transform read in the untransformed frame)
+                         KHR_texture_transform read in the untransformed frame); renormalised-mips
+                         (normalmap-*, parallax-*: the normal map's mips renormalised, which hides the
+                         normals' spread from --specular-aa toksvig)
   --pom-steps MIN,MAX    parallax-steep/-occlusion layers head-on and at grazing angles (default 8,32)
   --blend-order ORDER    back-to-front (default: glTF alphaMode BLEND objects after the opaque ones, farthest
                          first) or file (the wrong way: in the file's order)
+  --specular-aa METHOD   widen the specular lobe by the spread of the normals a pixel covers, in the lit
+                         normal-mapped modes: none (default), toksvig (the mip-filtered normal's length, Toksvig
+                         2005), kaplanyan (the normal's screen-space derivatives, Tokuyoshi & Kaplanyan 2019)
   --bounces N            raytrace: mirror bounces after the primary hit, 0-16 (default 2)
   --samples N            pathtrace: paths per pixel (default 16); the same N gives the same bytes
   --seed N               pathtrace: another seed, another random sequence per pixel (default 0)
@@ -73,6 +78,10 @@ render::ParallaxSteps parallaxStepsFlag(const Args& args) {
     return steps;
 }
 
+render::SpecularAa specularAaFlag(const Args& args) {
+    return render::parseSpecularAa(args.getChoice("specular-aa", "none", render::specularAaNames()));
+}
+
 std::vector<std::string> expandShortOptions(std::vector<std::string> args) {
     for (auto& a : args)
         if (a == "-o") a = "--output";
@@ -94,6 +103,7 @@ RenderRequest parseRenderRequest(const Args& args, bool modesChangeLive, AssetCa
     settings.variant = args.getChoice("variant", "none", render::variantNames());
     settings.pomSteps = parallaxStepsFlag(args);
     settings.sortBlended = args.getChoice("blend-order", "back-to-front", {"back-to-front", "file"}) == "back-to-front";
+    settings.specularAa = specularAaFlag(args);
     try {
         render::findVariant(settings.variant, settings.mode);
     } catch (const Error& e) {

@@ -42,6 +42,8 @@ const std::vector<std::string>& renderFileOptionNames();
 
 // --pom-steps MIN,MAX, checked (UsageError naming the flag).
 render::ParallaxSteps parallaxStepsFlag(const Args& args);
+// --specular-aa none|toksvig|kaplanyan (UsageError listing the names).
+render::SpecularAa specularAaFlag(const Args& args);
 
 // "-o FILE" is "--output FILE".
 std::vector<std::string> expandShortOptions(std::vector<std::string> args);

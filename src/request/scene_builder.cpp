@@ -87,7 +87,7 @@ material:
   --specular S           Blinn-Phong specular weight (default 0.5)
   --shininess N          Blinn-Phong exponent (default 64)
 textures (used by bump, normalmap-*, debug-* and, for the albedo, fragment):
-  --texture NAME         a pattern wrinkle makes with its exact normal map: rivets, bricks, sine, none
+  --texture NAME         a pattern wrinkle makes with its exact normal map: rivets, bricks, sine, noise, none
                          (default: rivets for the texture-space modes, none otherwise)
   --texture-size N       side of the procedural textures in texels (default 256)
   --albedo FILE          base colour texture (sRGB), any format OpenImageIO reads

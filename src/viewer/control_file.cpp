@@ -42,7 +42,7 @@ const std::map<std::string, Arity>& verbs() {
         {"brdf", {1, 0}},       {"variant", {1, 0}}, {"set", {2, 0}},         {"frames", {1, 1}},
         {"quit", {0, 0}},       {"split", {1, 0, 2}}, {"split-at", {1, 0, 0, true}},
         {"animation", {1, 0}},  {"time", {1, 0}},   {"play", {0, 0}},         {"pause", {0, 0}},
-        {"speed", {1, 0}},      {"open", {1, 0, 64}}};
+        {"speed", {1, 0}},      {"open", {1, 0, 64}}, {"specular-aa", {1, 0}}};
     return table;
 }
 
@@ -99,6 +99,7 @@ const char* controlFileHelp() {
                          after each (a command that fails prints why first, and the viewer keeps drawing
                          the last state that drew):
                            screenshot PATH | reload | resize W H | mode NAME | brdf NAME | variant NAME |
+                           specular-aa none|toksvig|kaplanyan |
                            set OPTION VALUE (any scene flag of render, e.g. set normal map.png, set texture
                            bricks, set scene model.glb) | frames N (draw N more, then say done) | quit |
                            split off|MODE|brdf NAME|variant NAME (the right half: the left's settings with

@@ -50,6 +50,13 @@ void modePanel(const ViewerState& state, UiRequests& out) {
             out.commands.push_back("brdf " + name);
     }
     ImGui::Separator();
+    ImGui::TextUnformatted("specular AA");
+    for (const auto& name : render::specularAaNames()) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(name.c_str(), render::specularAaName(state.settings.specularAa) == name))
+            out.commands.push_back("specular-aa " + name);
+    }
+    ImGui::Separator();
     ImGui::TextUnformatted("variant (a rule of the lecture, broken)");
     if (ImGui::RadioButton("none", state.settings.variant == "none")) out.commands.push_back("variant none");
     for (const auto& v : render::variants())

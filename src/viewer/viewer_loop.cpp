@@ -129,6 +129,13 @@ void ViewerLoop::apply(const ControlCommand& command, const std::string& line) {
             say(std::string("cannot use that BRDF: ") + e.what());
         }
     }
+    if (verb == "specular-aa") {
+        try {
+            state_.settings.specularAa = render::parseSpecularAa(command.args[0]);
+        } catch (const Error& e) {
+            say(std::string("cannot use that specular anti-aliasing: ") + e.what());
+        }
+    }
     if (verb == "set") setSceneFlag(command.args[0], command.args[1]);
     if (verb == "split") applySplit(command);
     if (verb == "open") {
@@ -146,7 +153,8 @@ void ViewerLoop::apply(const ControlCommand& command, const std::string& line) {
     if (verb == "animation" || verb == "time" || verb == "play" || verb == "pause" || verb == "speed")
         if (auto why = player_.command(verb, command.args.empty() ? "" : command.args[0]))
             say("cannot do '" + line + "': " + *why);
-    if (verb == "mode" || verb == "variant" || verb == "brdf") prepareRequested(); // its error before "done"
+    if (verb == "mode" || verb == "variant" || verb == "brdf" || verb == "specular-aa")
+        prepareRequested(); // its error before "done"
     say("done " + line);
 }
 

@@ -47,10 +47,10 @@ TEST(RenderCli, WritesLinearExrAndAContactSheet) {
     EXPECT_EQ(io::readImageInfo(dir / "a.exr").pixelType, io::PixelType::Float);
     ASSERT_EQ(run("render --all-modes --size 48x48 -o " + (dir / "sheet.png").string(), &out), 0) << out;
     Image8 sheet = io::readImage8(dir / "sheet.png");
-    // 29 cells: flat (unlit, one BRDF), 5 lit modes x 2 BRDFs, 7 debug views, raytrace and pathtrace x 2 BRDFs,
-    // the 3 parallax modes x 2 BRDFs and their shadow view; 4 per row, so 8 rows, each a 48-pixel image under a
-    // 19-pixel label strip (11-pixel font + 8).
-    const int cells = 29, columns = 4, rows = 8, strip = 19;
+    // 33 cells: flat (unlit, one BRDF), 5 lit modes x 2 BRDFs, 7 debug views, raytrace and pathtrace x 2 BRDFs,
+    // the 3 parallax modes x 2 BRDFs and their shadow view, normalmap-tangent with the 2 specular anti-aliasing
+    // methods x 2 BRDFs; 4 per row, so 9 rows, each a 48-pixel image under a 19-pixel label strip (11-pixel font + 8).
+    const int cells = 33, columns = 4, rows = 9, strip = 19;
     EXPECT_EQ(sheet.width, columns * 48);
     ASSERT_EQ(sheet.height, rows * (strip + 48));
     // Every cell holds the sphere, measured 1388 pixels in each (the 64x48 render's silhouette: the same

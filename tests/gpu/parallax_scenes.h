@@ -7,6 +7,7 @@
 #include <string>
 
 #include "compare/metrics.h"
+#include "gpu/box_filter.h"
 #include "core/displaced_surface.h"
 #include "core/procedural.h"
 #include "core/procedural_textures.h"
@@ -60,16 +61,6 @@ inline DisplacedHeight displacedHeight(const ParallaxCase& c) {
     h.gradient = [p = c.pattern](glm::vec2 uv) { return patternGradient(p, uv); };
     h.scale = c.heightScale;
     return h;
-}
-
-// Box filter of `factor` x `factor` pixels (linear light; the visibility channel averaged alike).
-inline ImageF boxDownsample(const ImageF& image, int factor) {
-    ImageF out(image.width / factor, image.height / factor, image.channels, 0.0f);
-    const float weight = 1.0f / float(factor * factor);
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x)
-            for (int c = 0; c < image.channels; ++c) out.at(x / factor, y / factor, c) += weight * image.at(x, y, c);
-    return out;
 }
 
 // The oracle's image of the case: the exact displaced plane, exact normals, hard shadows, `supersample` x

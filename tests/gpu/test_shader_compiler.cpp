@@ -32,13 +32,35 @@ TEST_F(GpuTest, EveryModeBrdfAndVariantCompilesAndBuildsAPipeline) {
     // (no-fragment-normalize, debug views included) + 3 (srgb-normalmap) + 6 (flip-green) + 6 (ignore-
     // handedness) + 1 (no-shadows: raytrace) + 1 (ignore-normalmap: raytrace) + 1 (ambient-twice: pathtrace) + 1
     // (frozen-sequence: pathtrace) + 1 (no-offset-limit) + 2 (fixed-low-steps) + 2 (no-self-shadow) + 5
-    // (unrotated-normal-frame: the two normal-map modes and three parallax modes) modes:
-    // (19 + 46) x 2 BRDFs = 130 combinations, 12 of them traced. A variant dropped from a mode fails.
-    EXPECT_EQ(built, 130);
+    // (unrotated-normal-frame: the two normal-map modes and three parallax modes) + 5 (renormalised-mips: the
+    // same five) modes: (19 + 51) x 2 BRDFs = 140 combinations, 12 of them traced. A variant dropped from a mode
+    // fails.
+    EXPECT_EQ(built, 140);
     EXPECT_EQ(traced, 12);
     // Each raster combination is a pipeline of its own (x2: with and without a base-colour texture), none
     // folded into another: the defines reach the key. The traced ones build compute pipelines instead.
     EXPECT_EQ(fresh.pipelineCount(), std::size_t(2 * (built - traced)));
+}
+
+// Beyond the lecture: each specular anti-aliasing method compiles into every mode that takes it, a pipeline of its
+// own (the define reaches the key), and the modes that do not take it share the plain pipeline.
+TEST_F(GpuTest, EverySpecularAaMethodBuildsAPipelineWhereItApplies) {
+    render::Renderer fresh(context(), compiler());
+    int taking = 0;
+    for (const auto& mode : render::modes()) {
+        if (mode.traced) continue;
+        taking += render::takesSpecularAa(mode);
+        for (render::SpecularAa method : {render::SpecularAa::None, render::SpecularAa::Toksvig,
+                                          render::SpecularAa::Kaplanyan}) {
+            render::DrawSettings settings{mode.name, Brdf::CookTorrance, "none"};
+            settings.specularAa = method;
+            EXPECT_NO_THROW(fresh.preparePipeline(settings, VK_FORMAT_R8G8B8A8_SRGB, VK_SAMPLE_COUNT_1_BIT))
+                << mode.name << " " << render::specularAaName(method);
+        }
+    }
+    // normalmap-object, normalmap-tangent and the three parallax modes (17 raster modes in all).
+    EXPECT_EQ(taking, 5);
+    EXPECT_EQ(fresh.pipelineCount(), std::size_t(2 * (17 + 2 * taking)));
 }
 
 TEST(ShaderCompiler, ErrorsNameTheFileAndLine) {

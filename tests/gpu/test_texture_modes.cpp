@@ -119,6 +119,8 @@ TEST_F(TextureModes, EveryVariantDiffersMeasurablyFromTheCorrectMode) {
         bool tracedOnly = std::all_of(variant.modes.begin(), variant.modes.end(),
                                       [](const std::string& m) { return render::findMode(m).traced; });
         if (tracedOnly) continue; // the ray tracers' variants are the twins of test_ray_tracing.cpp
+        // Only mips show it, and only through Toksvig's specular AA: test_specular_aa.cpp measures it on a distant map.
+        if (variant.name == "renormalised-mips") continue;
         ASSERT_TRUE(floors.count(variant.name)) << "no floor for the new variant " << variant.name;
         double floor = floors.at(variant.name);
         const render::Scene& scene = variant.name == "ignore-handedness"        ? mirrored
