@@ -102,8 +102,9 @@ const char* controlFileHelp() {
                            specular-aa none|toksvig|kaplanyan |
                            set OPTION VALUE (any scene flag of render, e.g. set normal map.png, set texture
                            bricks, set scene model.glb) | frames N (draw N more, then say done) | quit |
-                           split off|MODE|brdf NAME|variant NAME (the right half: the left's settings with
-                           that one change; prints the two halves' mean difference) | split-at X (0..1) |
+                           split off|MODE|brdf NAME|variant NAME|specular-aa NAME (the right half: the left's
+                           settings with that one change; prints the two halves' mean difference) |
+                           split-at X (0..1) |
                            open [model|albedo|normal|height] PATH (loads off the frame; the old scene draws
                            until the new one is ready, and stays when the file fails)
                          animated glTF files: animation N|NAME|off | time SECONDS | play | pause |

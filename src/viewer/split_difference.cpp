@@ -16,7 +16,9 @@ std::string stateKey(const render::Scene& scene, const render::DrawSettings& lef
                   scene.objects.empty() ? nullptr : static_cast<const void*>(scene.objects[0].mesh.get()), width,
                   height, c.eye.x, c.eye.y, c.eye.z, c.target.x, c.target.y, c.target.z, c.up.x, c.up.y, c.up.z,
                   c.fovYDegrees, l.x, l.y, l.z, scene.light.intensity);
-    auto side = [](const render::DrawSettings& s) { return s.mode + "/" + std::to_string(int(s.brdf)) + "/" + s.variant; };
+    auto side = [](const render::DrawSettings& s) {
+        return s.mode + "/" + std::to_string(int(s.brdf)) + "/" + s.variant + "/" + std::to_string(int(s.specularAa));
+    };
     return text + (" " + side(left) + " " + side(right));
 }
 } // namespace

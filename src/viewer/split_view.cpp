@@ -7,6 +7,10 @@
 
 namespace wrinkle::viewer {
 
+namespace {
+constexpr const char* kSplitWords = "split takes off, MODE, mode MODE, brdf NAME, variant NAME or specular-aa NAME";
+} // namespace
+
 render::DrawSettings rightSettings(const render::DrawSettings& left, const SplitView& split) {
     render::DrawSettings right = left;
     switch (split.change) {
@@ -26,6 +30,9 @@ render::DrawSettings rightSettings(const render::DrawSettings& left, const Split
     case SplitView::Change::Variant:
         right.variant = split.value;
         break;
+    case SplitView::Change::SpecularAa:
+        right.specularAa = render::parseSpecularAa(split.value);
+        break;
     }
     return right;
 }
@@ -43,10 +50,11 @@ std::variant<SplitView, std::string> parseSplit(const std::vector<std::string>& 
         if (words[0] == "mode") split.change = SplitView::Change::Mode;
         else if (words[0] == "brdf") split.change = SplitView::Change::Brdf;
         else if (words[0] == "variant") split.change = SplitView::Change::Variant;
-        else return "split takes off, MODE, mode MODE, brdf NAME or variant NAME, not '" + words[0] + "'";
+        else if (words[0] == "specular-aa") split.change = SplitView::Change::SpecularAa;
+        else return std::string(kSplitWords) + ", not '" + words[0] + "'";
         return split;
     }
-    return "split takes off, MODE, mode MODE, brdf NAME or variant NAME";
+    return kSplitWords;
 }
 
 SplitView defaultSplit(const render::DrawSettings& left, float at) {
@@ -66,7 +74,8 @@ uint32_t dividerColumn(const SplitView& split, uint32_t width) {
 
 std::string describeSides(const render::DrawSettings& left, const render::DrawSettings& right) {
     auto side = [](const render::DrawSettings& s) {
-        return s.mode + " " + render::brdfName(s.brdf) + (s.variant == "none" ? "" : " " + s.variant);
+        return s.mode + " " + render::brdfName(s.brdf) + (s.variant == "none" ? "" : " " + s.variant) +
+               (s.specularAa == render::SpecularAa::None ? "" : " specular-aa " + render::specularAaName(s.specularAa));
     };
     return "left " + side(left) + " | right " + side(right);
 }

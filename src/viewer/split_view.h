@@ -12,9 +12,9 @@
 namespace wrinkle::viewer {
 
 struct SplitView {
-    enum class Change { Off, Mode, Brdf, Variant };
+    enum class Change { Off, Mode, Brdf, Variant, SpecularAa };
     Change change = Change::Off;
-    std::string value; // the right side's mode, BRDF or variant name
+    std::string value; // the right side's mode, BRDF, variant or specular anti-aliasing name
     float at = 0.5f;   // the divider as a fraction of the width: a resize keeps it where it was
 
     bool on() const { return change != Change::Off; }
@@ -24,10 +24,11 @@ struct SplitView {
 
 // The right side's settings: the left's with the split's one change. A mode change keeps the left's variant
 // where it applies to the new mode (else none), so `split vertex` beside `normalmap-tangent flip-green`
-// shows vertex lighting, not an error. Throws wrinkle::Error for an unknown BRDF name.
+// shows vertex lighting, not an error. Throws wrinkle::Error for an unknown BRDF or specular AA name.
 render::DrawSettings rightSettings(const render::DrawSettings& left, const SplitView& split);
 
-// `split off | MODE | mode MODE | brdf NAME | variant NAME` (the control file's and the UI's words); keeps
+// `split off | MODE | mode MODE | brdf NAME | variant NAME | specular-aa NAME` (the control file's and the UI's
+// words); keeps
 // `current.at`. A string (for a person) when the words are not a split. Names are checked when prepared.
 std::variant<SplitView, std::string> parseSplit(const std::vector<std::string>& words, const SplitView& current);
 

@@ -86,6 +86,9 @@ void splitPanel(ViewerState& state, const UiFacts& facts, UiRequests& out) {
         for (const auto& v : render::variants())
             if (appliesTo(v, state.settings.mode) && ImGui::Selectable(("variant " + v.name).c_str(), current == v.name))
                 out.commands.push_back("split variant " + v.name);
+        for (const auto& name : render::specularAaNames())
+            if (ImGui::Selectable(("specular-aa " + name).c_str(), current == name))
+                out.commands.push_back("split specular-aa " + name);
         ImGui::EndCombo();
     }
     if (!state.split.on()) return;
