@@ -78,9 +78,9 @@ TEST_F(Parallax, At70DegreesOcclusionMappingBeatsNormalMappingAgainstTheDisplace
                     normalMapped / occlusion, normalMapped / steep, normalMapped / limited, normalMapped / unlimited,
                     normalMapped / fewLayers, normalMapped / perVertexV, normalMapped / unshadowed,
                     normalMapped / steepFewLayers);
-        // Measured (Blinn-Phong / Cook-Torrance): parallax occlusion 3.85 / 3.83 times closer to the displaced
-        // surface than normal mapping; its twins 3.20 / 3.17 (4 fixed layers) and 1.43 / 1.43 (parallax without
-        // offset limiting). The bound sits 9 % under the first and 9 % over the second.
+        // Measured (Blinn-Phong / Cook-Torrance, with the CPU mip chain): parallax occlusion 3.82 / 3.80 times
+        // closer to the displaced surface than normal mapping; its twins 3.23 / 3.20 (4 fixed layers) and 1.43 /
+        // 1.43 (parallax without offset limiting). The bound sits 8 % under the first and 8 % over the second.
         const double factor = 3.5;
         EXPECT_GT(normalMapped / occlusion, factor);
         EXPECT_LT(normalMapped / unlimited, factor) << "offset limiting off passed POM's bound";
