@@ -4,7 +4,8 @@
 // many normals; one sharp lobe around their mean sparkles. Both methods widen the lobe by the spread of those
 // normals, as an alpha^2 (the Beckmann/GGX slope variance) added to the material's, one number for both BRDFs.
 // The pipeline defines SPECULAR_AA_TOKSVIG or SPECULAR_AA_KAPLANYAN (render/modes.h SpecularAa); without either,
-// nothing changes.
+// nothing changes. src/core/specular_aa.h holds the same formulas for the CPU (checked there against the average
+// of the sharp lobe over Gaussian-spread normals, worked out by quadrature).
 #ifndef WRINKLE_SPECULAR_AA_GLSL
 #define WRINKLE_SPECULAR_AA_GLSL
 
