@@ -11,4 +11,5 @@ layout(location = 0) flat out vec3 outColor;
 void main() {
     gl_Position = object.modelViewProjection * vec4(inPosition, 1.0);
     outColor = object.flatColor.rgb;
+    passVertexExtras(); // nothing reads them here; written so that every vertex stage's outputs are defined
 }

@@ -19,5 +19,6 @@ void main() {
     for (int i = 0; i < WRINKLE_LIGHT_COUNT; ++i) outToLight[i] = perVertexVector(modelToLight(i, inPosition));
     outToEye = perVertexVector(object.eyePosition.xyz - inPosition);
     outUv = inUv;
+    passVertexExtras();
     gl_Position = object.modelViewProjection * vec4(inPosition, 1.0);
 }

@@ -21,5 +21,6 @@ void main() {
         outToLight[i] = perVertexVector(objectToTangent * modelToLight(i, inPosition));
     outToEye = perVertexVector(objectToTangent * (object.eyePosition.xyz - inPosition));
     outUv = inUv;
+    passVertexExtras();
     gl_Position = object.modelViewProjection * vec4(inPosition, 1.0);
 }

@@ -18,6 +18,7 @@ void main() {
     outToLight = perVertexVector(objectToTangent * (object.lightPosition.xyz - inPosition));
     outToEye = perVertexVector(objectToTangent * (object.eyePosition.xyz - inPosition));
     outUv = inUv;
+    passVertexExtras();
     outPosition = inPosition;
     gl_Position = object.modelViewProjection * vec4(inPosition, 1.0);
 }

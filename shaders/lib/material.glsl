@@ -10,17 +10,29 @@ layout(set = 1, binding = 0) uniform sampler2D baseColorMap; // _SRGB: sampling 
 layout(set = 1, binding = 1) uniform sampler2D normalMap;    // _UNORM: texel c in [0,1], n = c * 2 - 1
 layout(set = 1, binding = 2) uniform sampler2D heightMap;    // float: height in [0,1], white = high
 
+// A glTF primitive's second uv set and COLOR_0 (lib/vertex_input.glsl), where its mesh has them.
+#ifdef HAS_VERTEX_EXTRAS
+layout(location = 30) in vec2 inUv1;
+layout(location = 31) in vec4 inVertexColor;
+vec2 slotUvSet(int slot, vec2 uv) { return object.uvTransforms[2 * slot].w > 0.5 ? inUv1 : uv; }
+vec4 interpolatedVertexColor() { return inVertexColor; }
+#else
+vec2 slotUvSet(int slot, vec2 uv) { return uv; }
+vec4 interpolatedVertexColor() { return vec4(1.0); }
+#endif
+
 // KHR_texture_transform: the uv a texture slot (WRINKLE_SLOT_*) reads, u' = row0 . (u, v, 1), v' = row1 . (u, v, 1)
-// (core/texture_transform.h); the identity unless a glTF file asks for more.
+// (core/texture_transform.h), of the uv set the slot reads (row0.w); the identity unless a glTF file asks more.
 vec2 textureUv(int slot, vec2 uv) {
-    vec3 p = vec3(uv, 1.0);
+    vec3 p = vec3(slotUvSet(slot, uv), 1.0);
     return vec2(dot(object.uvTransforms[2 * slot].xyz, p), dot(object.uvTransforms[2 * slot + 1].xyz, p));
 }
 
 // HAS_BASE_TEXTURE is a define per pipeline: llvmpipe evaluates both sides of a branch, so a texture read
 // behind a uniform flag would cost every untextured fragment a sample.
+// COLOR_0 multiplies the base colour (glTF 2.0 3.9.2), alpha included.
 vec4 materialBaseColor(vec2 uv) {
-    vec4 c = object.baseColor;
+    vec4 c = object.baseColor * interpolatedVertexColor();
 #ifdef HAS_BASE_TEXTURE
     c *= texture(baseColorMap, textureUv(WRINKLE_SLOT_BASE_COLOR, uv));
 #endif

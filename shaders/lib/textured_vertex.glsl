@@ -23,6 +23,7 @@ void emitObjectSpaceVertex() {
     for (int i = 0; i < WRINKLE_LIGHT_COUNT; ++i) outToLight[i] = perVertexVector(modelToLight(i, inPosition));
     outToEye = perVertexVector(object.eyePosition.xyz - inPosition);
     outUv = inUv;
+    passVertexExtras();
     outTangent = f.T;
     outBitangent = f.B;
     outNormal = f.N;

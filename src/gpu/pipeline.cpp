@@ -48,10 +48,13 @@ Handle<VkPipeline> createGraphicsPipeline(const Context& context, const Pipeline
         {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fragment,
          "main", nullptr}};
 
-    VkVertexInputBindingDescription binding{0, desc.vertexLayout.stride, VK_VERTEX_INPUT_RATE_VERTEX};
+    const VkVertexInputBindingDescription bindings[2] = {
+        {0, desc.vertexLayout.stride, VK_VERTEX_INPUT_RATE_VERTEX},
+        {1, desc.vertexLayout.secondStride, VK_VERTEX_INPUT_RATE_VERTEX}};
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vertexInput.vertexBindingDescriptionCount = desc.vertexLayout.stride == 0 ? 0 : 1;
-    vertexInput.pVertexBindingDescriptions = &binding;
+    vertexInput.vertexBindingDescriptionCount =
+        desc.vertexLayout.stride == 0 ? 0 : desc.vertexLayout.secondStride == 0 ? 1 : 2;
+    vertexInput.pVertexBindingDescriptions = bindings;
     vertexInput.vertexAttributeDescriptionCount = uint32_t(desc.vertexLayout.attributes.size());
     vertexInput.pVertexAttributeDescriptions = desc.vertexLayout.attributes.data();
 

@@ -12,8 +12,9 @@
 namespace wrinkle::gpu {
 
 struct VertexLayout {
-    uint32_t stride = 0;
+    uint32_t stride = 0; // binding 0
     std::vector<VkVertexInputAttributeDescription> attributes;
+    uint32_t secondStride = 0; // binding 1 (0: none)
 };
 
 struct PipelineDesc {

@@ -43,7 +43,7 @@ void setTextureTransforms(ObjectUniforms& u, const MaterialMaps& maps) {
     for (int slot = 0; slot < WRINKLE_TEXTURE_SLOTS; ++slot) {
         glm::vec3 rowU, rowV;
         maps.uvTransforms[std::size_t(slot)].rows(rowU, rowV);
-        u.uvTransforms[2 * slot] = glm::vec4(rowU, 0.0f);
+        u.uvTransforms[2 * slot] = glm::vec4(rowU, float(maps.uvSets[std::size_t(slot)]));
         u.uvTransforms[2 * slot + 1] = glm::vec4(rowV, 0.0f);
     }
     const glm::mat2 frame = maps.uvTransforms[WRINKLE_SLOT_NORMAL].normalFrame();

@@ -14,12 +14,19 @@
 namespace wrinkle::render {
 
 namespace {
-gpu::VertexLayout meshVertexLayout() {
-    return {uint32_t(sizeof(Vertex)),
-            {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
-             {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
-             {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv))},
-             {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(Vertex, tangent))}}};
+// Binding 0: Vertex; binding 1, only for meshes that have them: VertexExtras (shaders/lib/vertex_input.glsl).
+gpu::VertexLayout meshVertexLayout(bool extras) {
+    gpu::VertexLayout layout{uint32_t(sizeof(Vertex)),
+                             {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, position))},
+                              {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(Vertex, normal))},
+                              {2, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(Vertex, uv))},
+                              {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(Vertex, tangent))}}};
+    if (extras) {
+        layout.secondStride = uint32_t(sizeof(VertexExtras));
+        layout.attributes.push_back({4, 1, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(VertexExtras, uv1))});
+        layout.attributes.push_back({5, 1, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(VertexExtras, color))});
+    }
+    return layout;
 }
 
 constexpr uint32_t kMaxUniformSets = 64;
@@ -53,7 +60,7 @@ Renderer::~Renderer() { vkDeviceWaitIdle(context_.device()); }
 
 gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
     const auto& [modeName, brdf, variantName, colorFormat, samples, doubleSided, baseTexture, lightCount, tonemap,
-                 gltfMaps, blend, specularAa] = key;
+                 gltfMaps, blend, specularAa, vertexExtras] = key;
     const ModeInfo& mode = findMode(modeName);
     const VariantInfo* variant = findVariant(variantName, modeName);
     auto defines = shaderDefines(mode, Brdf(brdf), variant, SpecularAa(specularAa));
@@ -65,6 +72,7 @@ gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
     if (Tonemap(tonemap) == Tonemap::KhrPbrNeutral) defines.emplace_back("TONEMAP_KHR_PBR_NEUTRAL");
     if (Tonemap(tonemap) == Tonemap::Aces) defines.emplace_back("TONEMAP_ACES");
     if (gltfMaps) defines.emplace_back("GLTF_MATERIAL_MAPS"); // the procedural scenes sample none of them
+    if (vertexExtras) defines.emplace_back("HAS_VERTEX_EXTRAS"); // nor read a second uv set or vertex colours
     // Debug views write exact bytes; on a linear target they must not undo an sRGB encode.
     if (colorFormat != VK_FORMAT_R8G8B8A8_SRGB && colorFormat != VK_FORMAT_B8G8R8A8_SRGB)
         defines.emplace_back("LINEAR_TARGET");
@@ -74,7 +82,7 @@ gpu::Handle<VkPipeline> Renderer::buildPipeline(const PipelineKey& key) {
     gpu::PipelineDesc desc;
     desc.vertexSpirv = &vertex;
     desc.fragmentSpirv = &fragment;
-    desc.vertexLayout = meshVertexLayout();
+    desc.vertexLayout = meshVertexLayout(vertexExtras);
     desc.layout = pipelineLayout_.get();
     desc.colorFormat = VkFormat(colorFormat);
     desc.depthFormat = gpu::kDepthFormat;
@@ -104,7 +112,7 @@ Renderer::PipelineKey Renderer::pipelineKey(const DrawSettings& settings, VkForm
             int(colorFormat),   int(samples),               object.doubleSided,
             object.maps.baseColor != nullptr, int(drawnLights(scene).size()), int(scene.tonemap),
             object.maps.hasGltfMaps(), object.alphaBlend,
-            takesSpecularAa(findMode(drawn.mode)) ? int(drawn.specularAa) : 0};
+            takesSpecularAa(findMode(drawn.mode)) ? int(drawn.specularAa) : 0, !object.mesh->extras.empty()};
 }
 
 VkPipeline Renderer::pipeline(const PipelineKey& key) {
@@ -138,7 +146,7 @@ void Renderer::preparePipeline(const DrawSettings& settings, VkFormat colorForma
     for (bool baseTexture : {false, true})
         pipeline({settings.mode, int(settings.brdf), settings.variant, int(colorFormat), int(samples), false,
                   baseTexture, 1, int(Tonemap::None), false, false,
-                  takesSpecularAa(findMode(settings.mode)) ? int(settings.specularAa) : 0});
+                  takesSpecularAa(findMode(settings.mode)) ? int(settings.specularAa) : 0, false});
 }
 
 void Renderer::prepare(const Scene& scene, const DrawSettings& settings, VkFormat colorFormat,
@@ -183,6 +191,9 @@ const GpuMesh& Renderer::uploadMesh(const std::shared_ptr<const Mesh>& mesh) {
     gpuMesh.indices = gpu::makeHostBuffer(context_, mesh->indices.data(),
                                           mesh->indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     gpuMesh.indexCount = uint32_t(mesh->indices.size());
+    if (!mesh->extras.empty())
+        gpuMesh.extras = gpu::makeHostBuffer(context_, mesh->extras.data(), mesh->extras.size() * sizeof(VertexExtras),
+                                             VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     glm::vec3 lo(mesh->vertices.front().position), hi = lo;
     for (const Vertex& v : mesh->vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
     gpuMesh.centre = (lo + hi) * 0.5f;
@@ -264,9 +275,9 @@ void Renderer::recordDraws(VkCommandBuffer cmd, VkFormat colorFormat, VkSampleCo
         std::memcpy(bytes + i * uniformStride_, &u, sizeof u);
         uint32_t offset = uint32_t(i * uniformStride_);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &slot.set, 1, &offset);
-        VkBuffer vertexBuffer = item.mesh->vertices.get();
-        VkDeviceSize zero = 0;
-        vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &zero);
+        const VkBuffer vertexBuffers[2] = {item.mesh->vertices.get(), item.mesh->extras.get()};
+        const VkDeviceSize zeros[2] = {0, 0};
+        vkCmdBindVertexBuffers(cmd, 0, item.mesh->extras.get() != VK_NULL_HANDLE ? 2 : 1, vertexBuffers, zeros);
         vkCmdBindIndexBuffer(cmd, item.mesh->indices.get(), 0, VK_INDEX_TYPE_UINT32);
         vkCmdDrawIndexed(cmd, item.mesh->indexCount, 1, 0, 0, 0);
     }

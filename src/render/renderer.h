@@ -55,6 +55,7 @@ DrawSettings settingsFor(const DrawSettings& settings, const SceneObject& object
 // The GPU copy of one Mesh: vertex and index buffers.
 struct GpuMesh {
     gpu::Buffer vertices;
+    gpu::Buffer extras; // Mesh::extras (binding 1); empty when the mesh has none
     gpu::Buffer indices;
     uint32_t indexCount = 0;
     glm::vec3 centre{0.0f}; // of the vertices' bounds, model space: where a blended object sorts
@@ -130,8 +131,9 @@ class Renderer {
     };
     // mode, brdf, variant, colour format, samples, double-sided, has a base-colour texture, light count, tone map,
     // mode, brdf, variant, colour format, samples, double-sided, base texture, light count, tone map, glTF maps,
-    // alpha blend, specular anti-aliasing
-    using PipelineKey = std::tuple<std::string, int, std::string, int, int, bool, bool, int, int, bool, bool, int>;
+    // alpha blend, specular anti-aliasing, vertex extras (binding 1)
+    using PipelineKey =
+        std::tuple<std::string, int, std::string, int, int, bool, bool, int, int, bool, bool, int, bool>;
 
     struct DrawItem {
         VkPipeline pipeline;

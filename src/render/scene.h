@@ -48,6 +48,8 @@ struct MaterialMaps {
     // KHR_texture_transform per slot (WRINKLE_SLOT_* of shaders/lib/uniforms.h): base colour, normal,
     // metallic-roughness, occlusion, emissive. Identity for everything but a glTF file that asks.
     std::array<TextureTransform, 5> uvTransforms{};
+    // Which uv set each slot reads: 0 Vertex::uv, 1 VertexExtras::uv1 (a mesh with extras only).
+    std::array<int, 5> uvSets{};
     bool hasGltfMaps() const { return metallicRoughness || occlusion || emissive; }
 };
 

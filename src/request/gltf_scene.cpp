@@ -47,6 +47,12 @@ render::SceneObject objectFor(const io::GltfScene& gltf, const io::GltfDraw& dra
     object.emissive = m.emissiveFactor;
     object.maps.uvTransforms = {m.baseColor.transform, m.normal.transform, m.metallicRoughness.transform,
                                 m.occlusion.transform, m.emissive.transform};
+    // A slot reading the primitive's second uv set reads VertexExtras::uv1; any other reads Vertex::uv.
+    auto setOf = [&](const io::GltfTexture& t) {
+        return t.texCoord != primitive.uvSet && t.texCoord == primitive.secondUvSet ? 1 : 0;
+    };
+    object.maps.uvSets = {setOf(m.baseColor), setOf(m.normal), setOf(m.metallicRoughness), setOf(m.occlusion),
+                          setOf(m.emissive)};
     object.occlusionStrength = m.occlusionStrength;
     object.unlit = m.unlit;
     object.doubleSided = m.doubleSided;
@@ -128,11 +134,12 @@ render::Scene buildGltfScene(const Args& args, const std::filesystem::path& path
         args.getChoice("metallic-roughness", "per-texel", {"per-texel", "averaged"}) == "per-texel";
     options.exactNonRigidNodes = args.getChoice("node-lighting", "exact", {"exact", "model-space"}) == "exact";
     options.textureTransforms = args.getChoice("texture-transform", "spec", {"spec", "ignored"}) == "spec";
+    options.vertexColors = args.getChoice("vertex-colors", "multiply", {"multiply", "ignored"}) == "multiply";
     std::string key = "gltf:" + std::to_string(options.decodeNormalTextures) + std::to_string(options.decodeMetallicRoughness) +
                       std::to_string(options.regenerateTangents) + std::to_string(int(options.tangentRule)) +
                       std::to_string(int(options.missingNormals)) + std::to_string(options.deformTangents) +
                       std::to_string(options.exactNonRigidNodes) + std::to_string(options.perTexelMetallicRoughness) +
-                      std::to_string(options.textureTransforms) + ":" +
+                      std::to_string(options.textureTransforms) + std::to_string(options.vertexColors) + ":" +
                       options.animation + ":" + (options.time ? std::to_string(*options.time) : "-") + ":" + path.string();
     std::shared_ptr<const io::GltfScene> loaded = assets.get<io::GltfScene>(key, [&] {
         auto scene = std::make_shared<io::GltfScene>(io::loadGltf(path, options));

@@ -26,7 +26,7 @@ const std::vector<std::string>& sceneOptionNames() {
         "specular",  "shininess",    "texture",   "texture-size", "albedo",      "height",
         "normal",    "normal-scale", "height-strength", "normal-convention", "camera", "missing-normals",
         "tangents",  "animation",    "time",      "height-scale", "lights",      "exposure",     "tonemap",
-        "node-lighting", "metallic-roughness", "texture-transform"};
+        "node-lighting", "metallic-roughness", "texture-transform", "vertex-colors"};
     return names;
 }
 
@@ -63,6 +63,7 @@ glTF files:
                          load) or model-space (the lecture's path for every node: approximate for those)
   --texture-transform T  spec (default: KHR_texture_transform's offset, rotation, scale and texCoord on every
                          texture) or ignored (the old rule: every texture read through its uvs as they are)
+  --vertex-colors C      multiply (default: COLOR_0 multiplies the base colour) or ignored (the old rule)
                          the file's materials are used; --albedo/--normal/--height replace their maps
 camera and light (world space):
   --eye X,Y,Z            camera position (default 0,0.8,3.2; for glTF: framing the bounds)

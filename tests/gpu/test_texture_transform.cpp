@@ -58,11 +58,7 @@ Json textureInfo(Json transform) {
 class TextureTransform : public GpuTest {
   protected:
     Image8 draw(const std::filesystem::path& file, const std::string& mode, std::vector<std::string> extra = {}) {
-        std::vector<std::string> argv = {"--scene", file.string(), "--mode", mode, "--size",
-                                         std::to_string(kSize) + "x" + std::to_string(kSize), "--eye", "0,0,3",
-                                         "--target", "0,0,0", "--fov", "40"};
-        argv.insert(argv.end(), extra.begin(), extra.end());
-        return renderFlags(argv, kSize);
+        return renderFlags(quadViewArgs(file, mode, kSize, extra), kSize);
     }
 
     // The base colour through `transform` against `pretransformed` drawn plain, both unlit (the texel is the

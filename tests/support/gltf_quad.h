@@ -37,4 +37,15 @@ inline std::filesystem::path writeQuadFile(const std::filesystem::path& dir, con
     return b.write(dir, name);
 }
 
+// `wrinkle render` flags that look at the quad head-on from z = 3 (it fills most of a square image of `size`),
+// followed by `extra`.
+inline std::vector<std::string> quadViewArgs(const std::filesystem::path& file, const std::string& mode, int size,
+                                             const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> argv = {"--scene", file.string(), "--mode", mode, "--size",
+                                     std::to_string(size) + "x" + std::to_string(size), "--eye", "0,0,3",
+                                     "--target", "0,0,0", "--fov", "40"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return argv;
+}
+
 } // namespace wrinkle::test

@@ -16,11 +16,22 @@ namespace wrinkle::io::gltf {
 // The TEXCOORD_n a material's textures read: the normal texture's (it is what the tangents are built
 // from), else the base colour's, else 0. A material whose textures disagree gets a warning.
 int materialUvSet(const tinygltf::Model& model, int material, std::vector<std::string>& warnings);
+// The other of TEXCOORD_0 and TEXCOORD_1 (not `uvSet`) that any of the material's textures reads, else -1; a
+// texture reading TEXCOORD_2 or above gets a warning and the first set.
+int materialSecondUvSet(const tinygltf::Model& model, int material, int uvSet, std::vector<std::string>& warnings);
+
+// The primitive's second uv set (`secondUvSet`, -1: none; set to -1 when the primitive lacks it) and, with
+// `readColors`, COLOR_0 per file vertex; empty when it has neither (gltf/vertex_extras.cpp).
+std::vector<VertexExtras> readVertexExtras(const Source& source, const tinygltf::Model& model,
+                                           const tinygltf::Primitive& primitive, int& secondUvSet, bool readColors,
+                                           std::size_t vertexCount, const std::string& what,
+                                           std::vector<std::string>& warnings);
 
 // One primitive as a triangle-list Mesh: strips and fans converted, points and lines refused, normals
 // made when absent (options.missingNormals), tangents supplied or built (options.regenerateTangents).
 GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& model, int mesh, int primitive,
-                               int uvSet, const GltfLoadOptions& options, std::vector<std::string>& warnings);
+                               int uvSet, int secondUvSet, const GltfLoadOptions& options,
+                               std::vector<std::string>& warnings);
 
 // Whether a primitive has skin attributes or morph targets (its converted vertices are then traced to
 // the file's, for readDeformation).

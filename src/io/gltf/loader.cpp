@@ -150,9 +150,10 @@ class SceneWalker {
         if (p.material < -1 || (p.material >= 0 && std::size_t(p.material) >= model_.materials.size()))
             source_.fail("mesh " + std::to_string(mesh) + " primitive " + std::to_string(primitive) +
                          ": material " + std::to_string(p.material) + " does not exist");
-        int uvSet = gltf::materialUvSet(model_, p.material, scene_.warnings);
+        const int uvSet = gltf::materialUvSet(model_, p.material, scene_.warnings);
+        const int secondUvSet = gltf::materialSecondUvSet(model_, p.material, uvSet, scene_.warnings);
         GltfPrimitive converted =
-            gltf::convertPrimitive(source_, model_, mesh, primitive, uvSet, options_, scene_.warnings);
+            gltf::convertPrimitive(source_, model_, mesh, primitive, uvSet, secondUvSet, options_, scene_.warnings);
         vertices_ += converted.mesh->vertices.size();
         indices_ += converted.mesh->indices.size();
         if (vertices_ > options_.limits.maxTotalVertices || indices_ > options_.limits.maxTotalIndices)

@@ -70,6 +70,8 @@ struct GltfLoadOptions {
     // true: KHR_texture_transform is read on every textureInfo (offset, rotation, scale, texCoord). false: the
     // old rule, every texture read through its uvs as they are (kept to measure what the extension changes).
     bool textureTransforms = true;
+    // true: COLOR_0 multiplies the base colour (§3.9.2). false: the old rule, vertex colours not read.
+    bool vertexColors = true;
     GltfLimits limits;
 };
 
@@ -85,6 +87,7 @@ struct GltfPrimitive {
     TangentSource tangents = TangentSource::None;
     std::size_t splitVertices = 0;           // vertices the tangent builder appended (several frames); 0 if supplied
     int uvSet = 0;                           // which TEXCOORD_n became Vertex::uv
+    int secondUvSet = -1;                    // which became VertexExtras::uv1 (-1: none)
     std::shared_ptr<const GltfDeformation> deformation; // skin and morph targets; null: a rigid primitive
 };
 

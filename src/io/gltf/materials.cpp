@@ -4,6 +4,7 @@
 // clamp-to-edge choice.
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "io/gltf/convert.h"
 
@@ -216,12 +217,31 @@ int materialUvSet(const tinygltf::Model& model, int material, std::vector<std::s
     const auto& base = m.pbrMetallicRoughness.baseColorTexture;
     const int normalSet = readTexCoord(m.normalTexture.texCoord, m.normalTexture.extensions);
     const int baseSet = readTexCoord(base.texCoord, base.extensions);
-    const int set = m.normalTexture.index >= 0 ? normalSet : base.index >= 0 ? baseSet : 0;
-    if (m.normalTexture.index >= 0 && base.index >= 0 && baseSet != normalSet)
-        warnings.push_back("material " + std::to_string(material) + ": base colour reads TEXCOORD_" +
-                           std::to_string(baseSet) + ", normal map TEXCOORD_" + std::to_string(normalSet) +
-                           "; both are drawn with the normal map's");
-    return set;
+    (void)warnings; // the other sets a material reads: materialSecondUvSet
+    return m.normalTexture.index >= 0 ? normalSet : base.index >= 0 ? baseSet : 0;
+}
+
+int materialSecondUvSet(const tinygltf::Model& model, int material, int uvSet, std::vector<std::string>& warnings) {
+    if (material < 0 || std::size_t(material) >= model.materials.size()) return -1;
+    const tinygltf::Material& m = model.materials[std::size_t(material)];
+    const auto& pbr = m.pbrMetallicRoughness;
+    auto read = [](const char* slot, const auto& info) {
+        return std::tuple<const char*, int, int>{slot, info.index, readTexCoord(info.texCoord, info.extensions)};
+    };
+    const std::tuple<const char*, int, int> reads[] = {
+        read("baseColorTexture", pbr.baseColorTexture), read("normalTexture", m.normalTexture),
+        read("metallicRoughnessTexture", pbr.metallicRoughnessTexture), read("occlusionTexture", m.occlusionTexture),
+        read("emissiveTexture", m.emissiveTexture)};
+    int second = -1;
+    for (const auto& [slot, texture, set] : reads) {
+        if (texture < 0 || set == uvSet) continue;
+        if (set <= 1) second = set;
+        else
+            warnings.push_back("material " + std::to_string(material) + " " + slot + " reads TEXCOORD_" +
+                               std::to_string(set) + "; wrinkle reads two sets (0 and 1): drawn with TEXCOORD_" +
+                               std::to_string(uvSet));
+    }
+    return second;
 }
 
 std::vector<int> imagesToDecode(const tinygltf::Model& model, const std::vector<bool>& drawn,

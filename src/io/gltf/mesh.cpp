@@ -197,7 +197,7 @@ bool useSuppliedTangents(Mesh& mesh, const std::vector<float>& t, TangentRule ru
 } // namespace
 
 GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& model, int meshIndex,
-                               int primitiveIndex, int uvSet, const GltfLoadOptions& options,
+                               int primitiveIndex, int uvSet, int secondUvSet, const GltfLoadOptions& options,
                                std::vector<std::string>& warnings) {
     const std::string what = "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(primitiveIndex);
     const tinygltf::Primitive& primitive =
@@ -219,6 +219,9 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
     }
     Attribute uv = readAttribute(source, model, primitive, uvName, 2, vertexCount, what);
     Attribute tangent = readAttribute(source, model, primitive, "TANGENT", 4, vertexCount, what);
+    if (secondUvSet == uvSet) secondUvSet = -1; // the first set fell back to the second's
+    const std::vector<VertexExtras> fileExtras =
+        readVertexExtras(source, model, primitive, secondUvSet, options.vertexColors, vertexCount, what, warnings);
 
     std::vector<std::uint32_t> indices;
     if (primitive.indices >= 0) {
@@ -244,17 +247,18 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
         if (mesh->hasUvs) v.uv = glm::vec2(uv.values[2 * i], uv.values[2 * i + 1]);
     }
 
-    // Which file vertex each converted vertex is, for skins and morph targets (unwelding and splitting
-    // below keep triangle and corner order, so a corner's new vertex comes from its old one).
+    // Which file vertex each converted vertex is, for skins, morph targets and the extras (unwelding and
+    // splitting below keep triangle and corner order, so a corner's new vertex comes from its old one).
     std::vector<std::uint32_t> sourceVertex;
     const bool deformable = isDeformable(primitive);
-    if (deformable) {
+    const bool traced = deformable || !fileExtras.empty();
+    if (traced) {
         sourceVertex.resize(vertexCount);
         for (std::size_t i = 0; i < vertexCount; ++i) sourceVertex[i] = std::uint32_t(i);
     }
     if (normal.accessor < 0) {
         if (options.missingNormals == MissingNormals::Flat) {
-            if (deformable) sourceVertex = mesh->indices; // vertex i is corner i
+            if (traced) sourceVertex = mesh->indices; // vertex i is corner i
             makeFlatNormals(*mesh);
         }
         else {
@@ -281,6 +285,7 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
     out.meshIndex = meshIndex;
     out.primitiveIndex = primitiveIndex;
     out.uvSet = uvSet;
+    out.secondUvSet = secondUvSet;
     bool supplied = false;
     if (tangent.accessor >= 0 && !options.regenerateTangents) {
         if (normal.accessor < 0)
@@ -291,11 +296,11 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
         mesh->hasTangents = true;
         out.tangents = TangentSource::Supplied;
     } else {
-        const std::vector<std::uint32_t> before = deformable ? mesh->indices : std::vector<std::uint32_t>{};
+        const std::vector<std::uint32_t> before = traced ? mesh->indices : std::vector<std::uint32_t>{};
         const std::size_t unsplit = mesh->vertices.size();
         out.splitVertices = buildFrames(*mesh, options.tangentRule);
         out.tangents = mesh->hasUvs ? TangentSource::Generated : TangentSource::None;
-        if (deformable) {
+        if (traced) {
             sourceVertex.resize(mesh->vertices.size());
             for (std::size_t c = 0; c < before.size(); ++c)
                 if (mesh->indices[c] >= unsplit) sourceVertex[mesh->indices[c]] = sourceVertex[before[c]];
@@ -307,6 +312,10 @@ GltfPrimitive convertPrimitive(const Source& source, const tinygltf::Model& mode
         } catch (const Error& e) { // the shape is still drawable: undeformed
             warnings.push_back(source.reasonOf(e) + "; drawn undeformed");
         }
+    }
+    if (!fileExtras.empty()) {
+        mesh->extras.resize(mesh->vertices.size());
+        for (std::size_t v = 0; v < mesh->extras.size(); ++v) mesh->extras[v] = fileExtras[sourceVertex[v]];
     }
     out.mesh = std::move(mesh);
     return out;
