@@ -86,6 +86,10 @@ if [ -x "$build/tests/bench_tangent_frames" ]; then
   mikk=$(median_mverts BM_MikkTSpace_UvSphere1M)
 fi
 
+echo "claims: beyond the lecture (the parallax curve, specular anti-aliasing against supersampling)"
+scripts/parallax_curve.sh "$build" >/dev/null
+scripts/specular_aa.sh "$build" >/dev/null
+
 {
   echo "# The lecture's claims, measured"
   echo
@@ -125,6 +129,18 @@ fi
   echo '```'
   cat "$work/bench.txt"
   echo '```'
+  echo
+  echo "## Beyond the lecture: parallax modes against the exact displaced surface"
+  echo
+  cat docs/parallax.md
+  echo
+  echo "![error over the view angle](parallax.png)"
+  echo
+  echo "## Beyond the lecture: specular anti-aliasing against 16x16 supersampling"
+  echo
+  cat docs/specular-aa.md
+  echo
+  echo "![supersampled, none, toksvig, kaplanyan, renormalised mips](specular-aa.png)"
 } > docs/claims.md.tmp
 mv docs/claims.md.tmp docs/claims.md
-echo "claims: wrote docs/claims.md and docs/tessellation.png"
+echo "claims: wrote docs/claims.md, docs/tessellation.png, docs/parallax.png and docs/specular-aa.png"
