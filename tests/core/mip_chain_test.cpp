@@ -116,6 +116,9 @@ TEST(MipChain, OddThreeByThreeTakesEveryTexel) {
     auto chain = mipChain(base, MipRule::Linear);
     ASSERT_EQ(chain.size(), 2u);
     EXPECT_EQ(chain[1].at(0, 0), 10);
+    // Must-fail twin: the same texels as colour average in linear light: 90 decodes to 0.1022, a ninth of it
+    // is 0.01136, encoded 0.1083 * 255 = 27.6 -> 28, not 10.
+    EXPECT_EQ(mipChain(base, MipRule::Colour)[1].at(0, 0), 28);
 }
 
 TEST(MipChain, OddFiveByOneUsesThreeTapWeights) {
